@@ -1,0 +1,68 @@
+#include "integrator.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace molten {
+
+const char* to_string(Scheme s) {
+  return s == Scheme::velocity_verlet ? "velocity_verlet" : "symplectic_euler";
+}
+
+void kick(ParticleStore& s, double dt) {
+  const std::size_t n = s.size();
+  double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
+  const double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *m = s.mass.data();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = dt / m[i];
+    vx[i] += a * fx[i];
+    vy[i] += a * fy[i];
+    vz[i] += a * fz[i];
+  }
+}
+
+void kick_drift(ParticleStore& s, double dt_kick, double dt_drift) {
+  const std::size_t n = s.size();
+  double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
+  double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
+  const double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *m = s.mass.data();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = dt_kick / m[i];
+    vx[i] += a * fx[i];
+    vy[i] += a * fy[i];
+    vz[i] += a * fz[i];
+    x[i] += dt_drift * vx[i];
+    y[i] += dt_drift * vy[i];
+    z[i] += dt_drift * vz[i];
+  }
+}
+
+void heat_euler(ParticleStore& s, double dt) {
+  const std::size_t n = s.size();
+  double* psi = s.psi.data();
+  const double* rate = s.heat_rate.data();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) psi[i] += dt * rate[i];
+}
+
+std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
+  const std::size_t n = s.size();
+  const double* columns[7] = {s.x.data(), s.y.data(), s.z.data(), s.vx.data(), s.vy.data(), s.vz.data(), s.psi.data()};
+  const char* names[7] = {"position x", "position y", "position z", "velocity x", "velocity y", "velocity z", "psi"};
+  std::size_t first = std::numeric_limits<std::size_t>::max();
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::size_t i = 0; i < n; ++i) {
+    bool finite = true;
+    for (const double* c : columns) finite = finite && std::isfinite(c[i]);
+    if (!finite && i < first) first = i;
+  }
+  if (first == std::numeric_limits<std::size_t>::max()) return std::nullopt;
+  for (int q = 0; q < 7; ++q) {
+    if (!std::isfinite(columns[q][first])) return NonFinite{first, s.id[first], names[q], columns[q][first]};
+  }
+  return std::nullopt;
+}
+
+}  // namespace molten

@@ -1,0 +1,38 @@
+#pragma once
+// The per-particle update loops of the integrators. Each is elementwise, so
+// its result does not depend on the thread count; the pair kernels are the
+// only place where particles meet.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "particle_store.hpp"
+
+namespace molten {
+
+enum class Scheme {
+  velocity_verlet,   // kick dt/2, drift dt, forces, kick dt/2 (second order, default)
+  symplectic_euler,  // kick dt, drift dt, forces (first order, one pass fewer)
+};
+
+const char* to_string(Scheme s);
+
+// v += dt F / m.
+void kick(ParticleStore& s, double dt);
+// v += dt_kick F / m, then x += dt_drift v, in one pass.
+void kick_drift(ParticleStore& s, double dt_kick, double dt_drift);
+// psi += dt d psi / dt: forward Euler on eq. 6.6.
+void heat_euler(ParticleStore& s, double dt);
+
+struct NonFinite {
+  std::size_t index;
+  ParticleId id;
+  std::string quantity;  // "position", "velocity" or "psi"
+  double value;
+};
+
+// The lowest-index particle with a non-finite position, velocity or psi.
+std::optional<NonFinite> first_non_finite(const ParticleStore& s);
+
+}  // namespace molten

@@ -1,0 +1,66 @@
+#pragma once
+// Verlet neighbour lists built from a cell grid.
+//
+// Full lists: particle i lists every j with |x_j - x_i| < cutoff + skin, so all
+// of i's sums are written by the one thread that owns i, and results do not
+// depend on the thread count. Storage is CSR: offsets (N + 1, 64-bit) and
+// neighbour indices (32-bit), in cell-scan order, which is deterministic.
+// Kernels see the list only through count(i) / neighbour(i, k) and the raw
+// row pointers behind them.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "box.hpp"
+#include "cell_grid.hpp"
+#include "particle_store.hpp"
+
+namespace molten {
+
+struct NeighbourSettings {
+  double skin = 0.2;          // list range = cutoff + skin; rebuilt once any particle moved skin/2
+  int reorder_every = 10;     // sort the store along the cell grid every K builds (0: never)
+};
+
+class NeighbourList {
+ public:
+  NeighbourList() = default;
+  NeighbourList(double cutoff, NeighbourSettings settings);
+
+  // True when any particle has moved more than skin/2 (minimum image) since the
+  // last build, when the particle count changed, or before the first build.
+  [[nodiscard]] bool needs_rebuild(const ParticleStore& store, const Box& box) const;
+  // Wraps positions into the periodic box, reorders the store every
+  // reorder_every builds (ids survive), then builds the lists. Parallel (OpenMP).
+  void build(ParticleStore& store, const Box& box);
+  // build() if needs_rebuild(); returns whether it rebuilt.
+  bool update(ParticleStore& store, const Box& box);
+
+  [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  [[nodiscard]] std::uint32_t count(std::size_t i) const {
+    return static_cast<std::uint32_t>(offsets_[i + 1] - offsets_[i]);
+  }
+  [[nodiscard]] std::uint32_t neighbour(std::size_t i, std::uint32_t k) const { return indices_[offsets_[i] + k]; }
+  [[nodiscard]] const std::uint32_t* row(std::size_t i) const { return indices_.data() + offsets_[i]; }
+  [[nodiscard]] std::size_t pair_entries() const { return indices_.size(); }
+
+  [[nodiscard]] double cutoff() const { return cutoff_; }
+  [[nodiscard]] double range() const { return cutoff_ + settings_.skin; }
+  [[nodiscard]] const NeighbourSettings& settings() const { return settings_; }
+  [[nodiscard]] long builds() const { return builds_; }
+  [[nodiscard]] const CellGrid& grid() const { return grid_; }
+  // Bytes held by the lists and the grid.
+  [[nodiscard]] std::size_t bytes() const;
+
+ private:
+  double cutoff_ = 0.0;
+  NeighbourSettings settings_;
+  long builds_ = 0;
+  CellGrid grid_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::uint32_t> indices_;
+  std::vector<double> x0_, y0_, z0_;   // positions at the last build
+};
+
+}  // namespace molten

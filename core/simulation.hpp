@@ -1,0 +1,92 @@
+#pragma once
+// A running system: the store, its box, the pair model, the neighbour list and
+// the integrator, advanced step by step through the parallel or the reference path.
+//
+// One step (velocity Verlet; symplectic Euler kicks a whole dt and skips the last kick):
+//   1. v += dt/2 F / m, x += dt v                    (kick_drift)
+//   2. rebuild the neighbour list if needed          (parallel path)
+//   3. psi += dt/S * dpsi/dt, S heat substeps        (eq. 6.6; substeps 2..S rerun a heat-only kernel)
+//   4. F, dpsi/dt, n_i at (x, psi) of step n+1       (the fused kernel)
+//   5. v += dt/2 F / m
+//   6. stop with NonFiniteError if any x, v or psi is not finite
+// The stored F, dpsi/dt and n_i therefore always belong to the current (x, psi).
+
+#include <stdexcept>
+#include <string>
+
+#include "box.hpp"
+#include "integrator.hpp"
+#include "neighbour_list.hpp"
+#include "particle_store.hpp"
+#include "stability.hpp"
+#include "kernels/dispatch.hpp"
+#include "kernels/pair_model.hpp"
+
+namespace molten {
+
+enum class Path { parallel, reference };
+const char* to_string(Path p);
+
+struct IntegratorSettings {
+  Scheme scheme = Scheme::velocity_verlet;
+  double dt = 0.005;
+  int heat_substeps = 1;
+  bool mechanics = true;  // integrate x and v (off: particles stay put, only heat flows)
+  bool heat = true;       // integrate psi (off: psi is frozen and no heat code runs)
+};
+
+struct Energies {
+  double kinetic = 0.0;    // E_K = sum 1/2 m v^2
+  double potential = 0.0;  // E_P, each pair once
+  double thermal = 0.0;    // sum psi
+  [[nodiscard]] double mechanical() const { return kinetic + potential; }
+};
+
+class NonFiniteError : public std::runtime_error {
+ public:
+  NonFiniteError(long step, const NonFinite& what);
+  long step;
+  NonFinite where;
+};
+
+class Simulation {
+ public:
+  Simulation(ParticleStore store, Box box, PairModel model, IntegratorSettings integrator = {},
+             NeighbourSettings neighbours = {}, Path path = Path::parallel);
+
+  void step();
+  void run(long steps);
+
+  // Energies of the current state. Measuring never perturbs the run: the
+  // columns the energy pass overwrites are restored afterwards.
+  Energies energies();
+  [[nodiscard]] StabilityEstimate stability() const;
+
+  [[nodiscard]] const ParticleStore& store() const { return store_; }
+  [[nodiscard]] const Box& box() const { return box_; }
+  [[nodiscard]] const PairModel& model() const { return kernel_.model(); }
+  [[nodiscard]] const IntegratorSettings& integrator() const { return integrator_; }
+  [[nodiscard]] const NeighbourList& neighbours() const { return list_; }
+  [[nodiscard]] KernelFeatures features() const { return features_; }
+  [[nodiscard]] Path path() const { return path_; }
+  [[nodiscard]] long step_count() const { return step_; }
+  [[nodiscard]] double time() const { return time_; }
+
+ private:
+  void evaluate(KernelFeatures features);  // runs the path's kernel at the current state
+  void check_finite() const;
+
+  ParticleStore store_;
+  Box box_;
+  ParallelPairKernel kernel_;
+  IntegratorSettings integrator_;
+  NeighbourList list_;
+  Path path_;
+  KernelFeatures features_;       // the step's kernel
+  KernelFeatures heat_features_;  // heat-only kernel for substeps 2..S
+  long step_ = 0;
+  double time_ = 0.0;
+  double last_potential_ = 0.0;
+};
+
+}  // namespace molten

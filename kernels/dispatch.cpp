@@ -1,0 +1,56 @@
+#include "kernels/dispatch.hpp"
+
+#include <stdexcept>
+
+#include "kernels/parallel/kernel_table.hpp"
+
+namespace molten {
+
+KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero) {
+  const Material& p = model.material;
+  KernelFeatures f;
+  f.force = request.force;
+  f.heat = request.heat;
+  f.energy = request.energy && request.force;
+  f.thermoelastic = request.heat || !psi_constant_zero;
+  f.weight = p.weight;
+  f.exponents = p.m == 2 && p.n == 4 ? Exponents::m2n4 : Exponents::general;
+  f.norm = model.heat_scaling == HeatScaling::symmetric ? HeatNorm::symmetric : HeatNorm::per_particle;
+  return canonical(f);
+}
+
+ParallelPairKernel::ParallelPairKernel(const PairModel& model)
+    : model_(model), constants_(pair::Constants::from(model)) {
+  model_.validate();
+}
+
+KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
+                                            ParticleStore& store) const {
+  features = canonical(features);
+  const parallel::KernelFn kernel = parallel::find_kernel(features);
+  if (kernel == nullptr) throw std::logic_error("dispatch: no kernel computes neither force nor heat");
+  if (list.size() != store.size()) throw std::logic_error("dispatch: neighbour list is out of date");
+  if (features.heat) {
+    update_temperatures(model_, store);
+    if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
+  }
+  return kernel(constants_, box, list, store);
+}
+
+void update_temperatures(const PairModel& model, ParticleStore& store) {
+  const std::size_t n = store.size();
+  const double* psi = store.psi.data();
+  const double* mass = store.mass.data();
+  double* theta = store.theta.data();
+  if (store.has_specific_heat()) {
+    const double* sigma = store.specific_heat.data();
+#pragma omp parallel for simd schedule(static)
+    for (std::size_t i = 0; i < n; ++i) theta[i] = pair::temperature(psi[i], sigma[i], mass[i]);
+  } else {
+    const double sigma = model.material.specific_heat;
+#pragma omp parallel for simd schedule(static)
+    for (std::size_t i = 0; i < n; ++i) theta[i] = pair::temperature(psi[i], sigma, mass[i]);
+  }
+}
+
+}  // namespace molten

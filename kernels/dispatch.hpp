@@ -1,0 +1,47 @@
+#pragma once
+// The one place where a scene's needs become a kernel: features are chosen
+// from the model and the state once per run, the kernel pointer once per call,
+// never inside a pair loop.
+
+#include "core/box.hpp"
+#include "core/neighbour_list.hpp"
+#include "core/particle_store.hpp"
+#include "kernels/features.hpp"
+#include "kernels/kernel_result.hpp"
+#include "kernels/pair_formulas.hpp"
+#include "kernels/pair_model.hpp"
+
+namespace molten {
+
+// What the caller needs from one evaluation.
+struct KernelRequest {
+  bool force = true;
+  bool heat = true;
+  bool energy = false;
+};
+
+// The canonical feature set for a model and request. `psi_constant_zero` says
+// every psi is zero and stays so (no heat), which lets the kernel skip psi.
+KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero);
+
+// Runs the parallel path for a model: fills the theta column before a heat
+// kernel, runs the n_i pass the symmetric norm needs, then the kernel.
+class ParallelPairKernel {
+ public:
+  explicit ParallelPairKernel(const PairModel& model);
+
+  KernelResult operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
+                          ParticleStore& store) const;
+
+  [[nodiscard]] const PairModel& model() const { return model_; }
+  [[nodiscard]] const pair::Constants& constants() const { return constants_; }
+
+ private:
+  PairModel model_;
+  pair::Constants constants_;
+};
+
+// theta_i = psi_i / (sigma_i m_i), eq. 6.5, into the theta column (parallel).
+void update_temperatures(const PairModel& model, ParticleStore& store);
+
+}  // namespace molten

@@ -1,0 +1,68 @@
+#pragma once
+// Compile-time kernel features. A scene's needs map to one KernelFeatures value
+// (dispatch.hpp); each valid value is a separate instantiation of the parallel
+// kernel, so a scene without heat runs a kernel with no heat code in it.
+
+#include <cstdint>
+
+#include "pair_model.hpp"
+
+namespace molten {
+
+enum class Exponents { m2n4, general };      // m = 2, n = 4 needs no square root for the shape
+enum class HeatNorm { per_particle, symmetric };  // 1/n_i, or 2/(n_i + n_j) (needs n_j first)
+
+struct KernelFeatures {
+  bool force = true;          // forces on particles
+  bool heat = true;           // d psi / dt (eq. 6.7)
+  bool energy = false;        // potential-energy tally
+  bool thermoelastic = true;  // e_ij depends on psi (eq. 6.13); off only when psi is zero and stays so
+  WeightKind weight = WeightKind::cubic;
+  Exponents exponents = Exponents::m2n4;
+  HeatNorm norm = HeatNorm::per_particle;
+
+  constexpr bool operator==(const KernelFeatures&) const = default;
+};
+
+// The one representative of each group of equivalent feature sets: fields a
+// kernel does not use are set to their defaults, so they are instantiated once.
+constexpr KernelFeatures canonical(KernelFeatures f) {
+  if (!f.force) {
+    f.energy = false;
+    f.thermoelastic = false;
+    f.weight = WeightKind::cubic;
+    f.exponents = Exponents::m2n4;
+  }
+  if (!f.heat) f.norm = HeatNorm::per_particle;
+  if (f.heat) f.thermoelastic = true;
+  return f;
+}
+
+constexpr bool instantiable(KernelFeatures f) { return (f.force || f.heat) && canonical(f) == f; }
+
+// Dense index over all combinations, for the dispatch table.
+inline constexpr std::uint32_t kFeatureCombinations = 128;
+
+constexpr std::uint32_t feature_index(KernelFeatures f) {
+  return static_cast<std::uint32_t>(f.force) | static_cast<std::uint32_t>(f.heat) << 1 |
+         static_cast<std::uint32_t>(f.energy) << 2 | static_cast<std::uint32_t>(f.thermoelastic) << 3 |
+         static_cast<std::uint32_t>(f.weight == WeightKind::none) << 4 |
+         static_cast<std::uint32_t>(f.exponents == Exponents::general) << 5 |
+         static_cast<std::uint32_t>(f.norm == HeatNorm::symmetric) << 6;
+}
+
+constexpr KernelFeatures features_from_index(std::uint32_t i) {
+  KernelFeatures f;
+  f.force = (i & 1u) != 0;
+  f.heat = (i & 2u) != 0;
+  f.energy = (i & 4u) != 0;
+  f.thermoelastic = (i & 8u) != 0;
+  f.weight = (i & 16u) != 0 ? WeightKind::none : WeightKind::cubic;
+  f.exponents = (i & 32u) != 0 ? Exponents::general : Exponents::m2n4;
+  f.norm = (i & 64u) != 0 ? HeatNorm::symmetric : HeatNorm::per_particle;
+  return f;
+}
+
+static_assert(feature_index(features_from_index(77)) == 77);
+
+}  // namespace molten

@@ -1,0 +1,57 @@
+#pragma once
+// The material and pair-model parameters of the thermal-particle model
+// (docs/model.md maps each to the seed's equations).
+
+#include <cmath>
+#include <string>
+
+namespace molten {
+
+// w(r): `cubic` is 1 below r_a, 2t^3 - 3t^2 + 1 on [r_a, r_b], 0 beyond r_b;
+// `none` is the plain m-n potential with a sharp cutoff r_c.
+enum class WeightKind { cubic, none };
+
+// How the pair heat flow of eq. 6.7 is scaled:
+//   seed       (1/n_i) k (theta_j - theta_i) / (r^2 / 4)        the seed's form
+//   dimension  (1/n_i) k (theta_j - theta_i) / (r^2 / (2 d))    k lap(theta) in d dimensions
+//   symmetric  2/(n_i + n_j) k (theta_j - theta_i) / (r^2 / 4)  conserves sum psi exactly
+enum class HeatScaling { seed, dimension, symmetric };
+
+struct Material {
+  double e_o = 1.0;   // dissociation energy at zero thermal energy
+  double r_o = 1.0;   // equilibrium separation
+  int m = 2;          // attractive exponent, m < n
+  int n = 4;          // repulsive exponent
+  double h = 12.0;    // average neighbour count in e_ij = e_o - (psi_i + psi_j)/(2h), eq. 6.13
+  double r_a = 1.0;                   // weight stays 1 below r_a (default r_o)
+  double r_b = 1.7320508075688772;    // weight reaches 0 at r_b (default sqrt(3) r_o)
+  WeightKind weight = WeightKind::cubic;
+  double r_c = 1.7320508075688772;    // sharp cutoff for WeightKind::none
+  double specific_heat = 1.0;         // sigma, eq. 6.5
+  double conductivity = 1.0;          // k, eq. 6.7
+};
+
+struct PairModel {
+  Material material;
+  HeatScaling heat_scaling = HeatScaling::seed;
+  int dimension = 3;  // d of the `dimension` scaling: 2 for a sheet, 3 for a volume
+
+  // The interaction range: r_b for the cubic weight, r_c for `none`.
+  [[nodiscard]] double cutoff() const {
+    return material.weight == WeightKind::cubic ? material.r_b : material.r_c;
+  }
+  // Throws std::invalid_argument naming the offending parameter.
+  void validate() const;
+};
+
+// Membership of N_i is decided on r^2 < cutoff^2 (1 - kMembershipTolerance):
+// perfect lattices put whole shells exactly at r_b (the second shell of a
+// hexagonal sheet, the third of FCC), where round-off in the positions would
+// otherwise let a random subset in. The band excluded is 1e-9 r_b wide and the
+// cubic weight there is below 1e-17, so the force is unaffected.
+inline constexpr double kMembershipTolerance = 2e-9;
+
+const char* to_string(WeightKind w);
+const char* to_string(HeatScaling s);
+
+}  // namespace molten

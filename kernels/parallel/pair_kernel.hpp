@@ -1,0 +1,37 @@
+#pragma once
+// The parallel fused pair kernel: OpenMP over particles, one SIMD sweep over
+// each particle's full neighbour list yields force, heat rate, n_i and (only
+// when asked) potential energy. Mirrors kernels/reference/pair_kernel.hpp,
+// which computes the same quantities plainly.
+//
+// Optimisations against the reference (each keeps results thread-count independent):
+//   - full lists, so each particle's sums are written by one thread, no atomics;
+//   - branch-free inner loop (masks for r < cutoff, clamped weight) under omp simd;
+//   - features fixed at compile time: no heat, energy or psi loads unless used;
+//   - the m = 2, n = 4 shape needs only r^2;
+//   - temperatures precomputed in the theta column (one gather instead of three);
+//   - energy summed per fixed block of particles, then blocks in order, so the
+//     total is the same for any thread count.
+
+#include "core/box.hpp"
+#include "core/neighbour_list.hpp"
+#include "core/particle_store.hpp"
+#include "kernels/features.hpp"
+#include "kernels/kernel_result.hpp"
+#include "kernels/pair_formulas.hpp"
+
+namespace molten::parallel {
+
+// Writes fx, fy, fz (if F.force), heat_rate (if F.heat) and n_neighbours (unless
+// F.norm is symmetric, which reads n_neighbours from count_neighbours()).
+// Reads x, y, z, psi (if thermoelastic) and theta (if heat).
+template <KernelFeatures F>
+KernelResult pair_kernel(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
+
+// n_i = |N_i| for every particle: the pass the symmetric heat norm needs first.
+void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
+
+// Particles per energy block: fixed, so the summation tree does not depend on threads.
+inline constexpr std::size_t kEnergyBlock = 1024;
+
+}  // namespace molten::parallel
