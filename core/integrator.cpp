@@ -1,6 +1,7 @@
 #include "integrator.hpp"
 
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace molten {
@@ -49,8 +50,10 @@ void heat_euler(ParticleStore& s, double dt) {
 
 std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
   const std::size_t n = s.size();
-  const double* columns[7] = {s.x.data(), s.y.data(), s.z.data(), s.vx.data(), s.vy.data(), s.vz.data(), s.psi.data()};
-  const char* names[7] = {"position x", "position y", "position z", "velocity x", "velocity y", "velocity z", "psi"};
+  const double* columns[] = {s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(),       s.vz.data(),
+                             s.fx.data(), s.fy.data(), s.fz.data(), s.psi.data(), s.heat_rate.data()};
+  const char* names[] = {"position x", "position y", "position z", "velocity x", "velocity y", "velocity z",
+                         "force x",    "force y",    "force z",    "psi",        "heat rate"};
   std::size_t first = std::numeric_limits<std::size_t>::max();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < n; ++i) {
@@ -59,7 +62,7 @@ std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
     if (!finite && i < first) first = i;
   }
   if (first == std::numeric_limits<std::size_t>::max()) return std::nullopt;
-  for (int q = 0; q < 7; ++q) {
+  for (std::size_t q = 0; q < std::size(columns); ++q) {
     if (!std::isfinite(columns[q][first])) return NonFinite{first, s.id[first], names[q], columns[q][first]};
   }
   return std::nullopt;

@@ -28,11 +28,11 @@ void heat_euler(ParticleStore& s, double dt);
 struct NonFinite {
   std::size_t index;
   ParticleId id;
-  std::string quantity;  // "position", "velocity" or "psi"
+  std::string quantity;  // "position x", ..., "force z", "psi" or "heat rate"
   double value;
 };
 
-// The lowest-index particle with a non-finite position, velocity or psi.
+// The lowest-index particle with a non-finite position, velocity, force, psi or heat rate.
 std::optional<NonFinite> first_non_finite(const ParticleStore& s);
 
 }  // namespace molten

@@ -11,7 +11,7 @@ const char* to_string(Path p) { return p == Path::parallel ? "parallel" : "refer
 NonFiniteError::NonFiniteError(long step_, const NonFinite& what)
     : std::runtime_error("non-finite " + what.quantity + " (" + std::to_string(what.value) + ") of particle id " +
                          std::to_string(what.id) + " at step " + std::to_string(step_) +
-                         "; the time step may exceed the stability estimate"),
+                         " (step 0 is the initial state); check the time step against the stability estimate and look for overlapping particles"),
       step(step_),
       where(what) {}
 
@@ -36,9 +36,9 @@ Simulation::Simulation(ParticleStore store, Box box, PairModel model, Integrator
   features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false}, psi_zero && !heat);
   heat_features_ = select_features(kernel_.model(), {false, true, false}, false);
   box_.require_minimum_image(list_.range());
-  check_finite();
   list_.build(store_, box_);
   evaluate(features_);
+  check_finite();
 }
 
 void Simulation::evaluate(KernelFeatures features) {

@@ -8,7 +8,8 @@
 //   3. psi += dt/S * dpsi/dt, S heat substeps        (eq. 6.6; substeps 2..S rerun a heat-only kernel)
 //   4. F, dpsi/dt, n_i at (x, psi) of step n+1       (the fused kernel)
 //   5. v += dt/2 F / m
-//   6. stop with NonFiniteError if any x, v or psi is not finite
+//   6. stop with NonFiniteError if any x, v, F, psi or dpsi/dt is not finite (also checked
+//      after the first evaluation, as step 0, so a bad initial state names its own particle)
 // The stored F, dpsi/dt and n_i therefore always belong to the current (x, psi).
 
 #include <stdexcept>

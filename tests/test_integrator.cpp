@@ -1,0 +1,64 @@
+// Integrator settings and failure reporting.
+
+#include <gtest/gtest.h>
+
+#include "core/simulation.hpp"
+#include "systems.hpp"
+
+namespace molten {
+namespace {
+
+TEST(Integrator, NonFiniteStateStopsNamingStepParticleAndQuantity) {
+  // Two coincident particles: r = 0 gives a non-finite force on exactly those two.
+  testing::System s = testing::fcc_system(5, true, 1.0, 0.05, 3, 0.1);
+  s.store.x[40] = s.store.x[41];
+  s.store.y[40] = s.store.y[41];
+  s.store.z[40] = s.store.z[41];
+  try {
+    Simulation sim(s.store, s.box, PairModel{}, IntegratorSettings{});
+    sim.run(10);
+    FAIL() << "the run should have stopped";
+  } catch (const NonFiniteError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(e.step, 0) << "detected in the initial evaluation, before any step";
+    EXPECT_TRUE(e.where.id == 40 || e.where.id == 41) << what;
+    EXPECT_EQ(e.where.quantity.rfind("force", 0), 0u) << what;
+    EXPECT_NE(what.find("particle id " + std::to_string(e.where.id)), std::string::npos) << what;
+    EXPECT_NE(what.find("at step 0"), std::string::npos) << what;
+    EXPECT_FALSE(std::isfinite(e.where.value));
+  }
+}
+
+TEST(Integrator, InvalidSettingsAreRefused) {
+  const testing::System s = testing::fcc_system(4, true);
+  IntegratorSettings bad;
+  bad.dt = 0.0;
+  EXPECT_THROW(Simulation(s.store, s.box, PairModel{}, bad), std::invalid_argument);
+  bad = IntegratorSettings{};
+  bad.heat_substeps = 0;
+  EXPECT_THROW(Simulation(s.store, s.box, PairModel{}, bad), std::invalid_argument);
+  bad = IntegratorSettings{};
+  bad.mechanics = false;
+  bad.heat = false;
+  EXPECT_THROW(Simulation(s.store, s.box, PairModel{}, bad), std::invalid_argument);
+}
+
+TEST(Integrator, MechanicalStabilityEstimateOfPerfectLattice) {
+  // FCC at r_o, m = 2, n = 4: 12 bonds of stiffness |phi''| = 8 e_o / r_o^2 plus 6
+  // second-shell bonds; Gershgorin gives omega^2 <= 2 sum kappa / m.
+  LatticeSpec spec;
+  spec.cells = {4, 4, 4};
+  ParticleStore store;
+  add_lattice(store, spec);
+  const Simulation sim(store, lattice_box(spec), PairModel{}, IntegratorSettings{});
+  const StabilityEstimate est = sim.stability();
+  const double r = std::sqrt(2.0), s2 = 0.5, s4 = 0.25;
+  const double t = (r - 1.0) / (std::sqrt(3.0) - 1.0);
+  const double w = 1.0 + t * t * (2.0 * t - 3.0);
+  const double second_shell = w * (std::abs(8.0 * (5.0 * s4 - 3.0 * s2)) + std::abs(8.0 * (s2 - s4))) / (2.0 * 2.0);
+  const double omega2 = 2.0 * (12.0 * 8.0 + 6.0 * second_shell);
+  EXPECT_NEAR(est.dt_mechanics, 2.0 / std::sqrt(omega2), 1e-12);
+}
+
+}  // namespace
+}  // namespace molten

@@ -1,0 +1,148 @@
+// Cell grid and Verlet lists against the brute-force O(N^2) search of the
+// reference path, on configurations chosen to break a cell list.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/neighbour_list.hpp"
+#include "kernels/reference/brute_force_neighbours.hpp"
+#include "systems.hpp"
+
+namespace molten {
+namespace {
+
+using testing::System;
+
+// Every list equals the brute-force set (as sets: order is the cell scan's).
+void expect_matches_brute_force(ParticleStore& store, const Box& box, double cutoff, double skin) {
+  NeighbourList list(cutoff, {skin, 1});
+  list.build(store, box);
+  const reference::NeighbourSets expected = reference::brute_force_neighbours(store, box, list.range() * list.range());
+  ASSERT_EQ(list.size(), store.size());
+  std::size_t total = 0;
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    std::vector<std::uint32_t> got(list.row(i), list.row(i) + list.count(i));
+    std::sort(got.begin(), got.end());
+    ASSERT_EQ(got, expected[i]) << "particle " << i;
+    total += got.size();
+  }
+  EXPECT_EQ(list.pair_entries(), total);
+}
+
+TEST(NeighbourList, RandomGasMatchesBruteForce) {
+  System s = testing::random_cloud(1500, 12.0);
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+TEST(NeighbourList, ClusteredMatchesBruteForce) {
+  // Dense clumps far apart: most cells empty, a few crowded.
+  System s;
+  Random rng(5);
+  for (int c = 0; c < 6; ++c) {
+    const Vec3 centre(rng.uniform(0, 40), rng.uniform(0, 40), rng.uniform(0, 40));
+    for (int k = 0; k < 200; ++k) {
+      s.store.add({centre + Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)), Vec3::Zero(), 1, 0, 0});
+    }
+  }
+  s.box = Box::open(Vec3::Zero(), Vec3::Constant(40));
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+TEST(NeighbourList, AllInOneCellMatchesBruteForce) {
+  System s = testing::random_cloud(400, 1.5);
+  NeighbourList probe(std::sqrt(3.0), {0.2, 0});
+  probe.build(s.store, s.box);
+  EXPECT_EQ(probe.grid().cell_count(), 1u);
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+TEST(NeighbourList, PeriodicWrapMatchesBruteForce) {
+  System s = testing::fcc_system(5, true, 1.0, 0.3);
+  // Push particles across every face so the build must wrap them.
+  for (std::size_t i = 0; i < s.store.size(); i += 7) s.store.x[i] += s.box.lengths()[0] * (i % 2 ? 1.0 : -1.0);
+  for (std::size_t i = 0; i < s.store.size(); i += 5) s.store.z[i] -= 0.5;
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+  for (std::size_t i = 0; i < s.store.size(); ++i) {
+    EXPECT_GE(s.store.x[i], s.box.lo()[0]);
+    EXPECT_LT(s.store.x[i], s.box.hi()[0]);
+  }
+}
+
+TEST(NeighbourList, SmallPeriodicBoxWithFewCellsMatchesBruteForce) {
+  // 2 cells along each axis: the wrapped stencil visits each cell once.
+  System s = testing::fcc_system(3, true, 1.0, 0.1);
+  NeighbourList probe(std::sqrt(3.0), {0.2, 0});
+  probe.build(s.store, s.box);
+  EXPECT_EQ(probe.grid().dims()[0], 2);
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+TEST(NeighbourList, PeriodicBoxTooSmallIsRefused) {
+  System s = testing::fcc_system(2, true);  // L = 2.83 < 2 (sqrt(3) + 0.2)
+  NeighbourList list(std::sqrt(3.0), {0.2, 0});
+  EXPECT_THROW(list.build(s.store, s.box), std::invalid_argument);
+}
+
+TEST(NeighbourList, ParticlesFarOutsideKeepMemoryLinear) {
+  System s = testing::random_cloud(1000, 10.0);
+  s.store.x[3] = 1e9;
+  s.store.y[4] = -1e12;
+  s.store.z[5] = 3e7;
+  NeighbourList list(std::sqrt(3.0), {0.2, 1});
+  list.build(s.store, s.box);
+  EXPECT_LE(list.grid().cell_count(), CellGrid::max_cells_per_particle * s.store.size() + 8);
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+TEST(NeighbourList, NonFinitePositionIsAClearError) {
+  System s = testing::random_cloud(50, 5.0);
+  s.store.y[10] = std::nan("");
+  NeighbourList list(std::sqrt(3.0), {0.2, 0});
+  try {
+    list.build(s.store, s.box);
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("id 10"), std::string::npos) << e.what();
+  }
+}
+
+TEST(NeighbourList, RebuildsOnlyAfterHalfSkinDisplacement) {
+  System s = testing::fcc_system(4, true, 1.0, 0.0);
+  NeighbourList list(std::sqrt(3.0), {0.2, 0});
+  EXPECT_TRUE(list.needs_rebuild(s.store, s.box));
+  list.build(s.store, s.box);
+  EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
+  s.store.y[17] += 0.099;
+  EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
+  s.store.y[17] += 0.002;
+  EXPECT_TRUE(list.needs_rebuild(s.store, s.box));
+  // A wrap across the periodic boundary is no displacement.
+  list.build(s.store, s.box);
+  s.store.x[3] += s.box.lengths()[0];
+  EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
+}
+
+TEST(NeighbourList, ReorderingFollowsCellsAndKeepsIds) {
+  System s = testing::fcc_system(5, true, 1.0, 0.05);
+  // Shuffle the store so reordering has work to do.
+  std::vector<std::uint32_t> shuffle(s.store.size());
+  for (std::size_t i = 0; i < shuffle.size(); ++i) shuffle[i] = static_cast<std::uint32_t>((i * 7919) % shuffle.size());
+  s.store.permute(shuffle);
+  const ParticleStore before = s.store;
+  NeighbourList list(std::sqrt(3.0), {0.2, 1});
+  list.build(s.store, s.box);
+  for (std::size_t i = 1; i < s.store.size(); ++i) {
+    ASSERT_LE(list.grid().cell_of(i - 1), list.grid().cell_of(i)) << "store not in cell order at " << i;
+  }
+  for (std::size_t i = 0; i < s.store.size(); ++i) {
+    const std::size_t k = *before.find(s.store.id[i]);
+    EXPECT_LT(s.box.minimum_image(s.store.position(i) - before.position(k)).norm(), 1e-12);
+    EXPECT_EQ(s.store.psi[i], before.psi[k]);
+  }
+  expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+}  // namespace
+}  // namespace molten

@@ -1,0 +1,149 @@
+// The parallel path against the reference path: per-particle forces, heat
+// rates, n_i and the energy of one evaluation, then whole trajectories.
+// Registered at 1, 2, 3 and 4 OpenMP threads (tests/CMakeLists.txt).
+//
+// Tolerances: one evaluation agrees to 1e-12 (scaled error, scale 1 in the
+// model's units: the paths sum the same terms in different orders and the
+// reference uses the general m-n exponents); 100-step trajectories to 1e-9.
+
+#include <gtest/gtest.h>
+
+#include <unordered_map>
+
+#include "core/simulation.hpp"
+#include "kernels/dispatch.hpp"
+#include "kernels/reference/pair_kernel.hpp"
+#include "systems.hpp"
+#include "tolerance.hpp"
+
+namespace molten {
+namespace {
+
+using testing::System;
+
+struct Variant {
+  const char* name;
+  PairModel model;
+};
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v;
+  v.push_back({"seed", PairModel{}});
+  PairModel dim;
+  dim.heat_scaling = HeatScaling::dimension;
+  v.push_back({"dimension", dim});
+  PairModel sym;
+  sym.heat_scaling = HeatScaling::symmetric;
+  v.push_back({"symmetric", sym});
+  PairModel sharp;
+  sharp.material.weight = WeightKind::none;
+  sharp.material.r_c = 1.5;
+  v.push_back({"sharp cutoff", sharp});
+  PairModel general;
+  general.material.m = 3;
+  general.material.n = 6;
+  general.material.conductivity = 2.5;
+  v.push_back({"m = 3, n = 6", general});
+  return v;
+}
+
+void compare_one_evaluation(const System& system, const Variant& variant) {
+  SCOPED_TRACE(variant.name);
+  ParticleStore par = system.store, ref = system.store;
+  NeighbourList list(variant.model.cutoff(), {0.2, 0});
+  list.build(par, system.box);
+  const ParallelPairKernel kernel(variant.model);
+  const KernelResult rp = kernel(select_features(variant.model, {true, true, true}, false), system.box, list, par);
+  const KernelResult rr = reference::pair_kernel(variant.model, system.box, ref);
+
+  // The list build wrapped positions into the box; match particles by id.
+  ASSERT_EQ(par.size(), ref.size());
+  double largest_force = 0.0, largest_heat = 0.0;
+  for (std::size_t i = 0; i < par.size(); ++i) {
+    ASSERT_EQ(par.id[i], ref.id[i]);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR_SCALED(par.force(i)[a], ref.force(i)[a], 1e-12, 1.0);
+    EXPECT_NEAR_SCALED(par.heat_rate[i], ref.heat_rate[i], 1e-12, 1.0);
+    EXPECT_EQ(par.n_neighbours[i], ref.n_neighbours[i]);
+    largest_force = std::max(largest_force, ref.force(i).norm());
+    largest_heat = std::max(largest_heat, std::abs(ref.heat_rate[i]));
+  }
+  EXPECT_NEAR_SCALED(rp.potential_energy, rr.potential_energy, 1e-12, 1.0);
+  // The comparison is not vacuous: the system is far from equilibrium and hot spots conduct.
+  EXPECT_GT(largest_force, 0.1);
+  EXPECT_GT(largest_heat, 0.01);
+  EXPECT_LT(rr.potential_energy, 0.0);
+}
+
+TEST(ParallelVsReference, PeriodicBlockOneEvaluation) {
+  const System s = testing::fcc_system(9, true, 1.5, 0.08);  // 2916 particles
+  for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, OpenBlockOneEvaluation) {
+  const System s = testing::fcc_system(9, false, 1.5, 0.08);
+  for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, PerParticleSpecificHeat) {
+  System s = testing::fcc_system(6, true, 1.5, 0.08);
+  ParticleStore store(OptionalColumns{true, false});
+  store.resize(s.store.size());
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    store.x[i] = s.store.x[i], store.y[i] = s.store.y[i], store.z[i] = s.store.z[i];
+    store.psi[i] = s.store.psi[i];
+    store.specific_heat[i] = 0.5 + static_cast<double>(i % 5);
+  }
+  s.store = store;
+  compare_one_evaluation(s, variants()[0]);
+}
+
+// Positions (minimum image), velocities and psi of two runs, matched by id.
+void compare_trajectories(Simulation& par, Simulation& ref, double tolerance) {
+  const ParticleStore& p = par.store();
+  const ParticleStore& r = ref.store();
+  std::unordered_map<ParticleId, std::size_t> index;
+  for (std::size_t i = 0; i < r.size(); ++i) index[r.id[i]] = i;
+  double dx = 0.0, dv = 0.0, dpsi = 0.0, moved = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::size_t k = index.at(p.id[i]);
+    dx = std::max(dx, par.box().minimum_image(p.position(i) - r.position(k)).cwiseAbs().maxCoeff());
+    dv = std::max(dv, (p.velocity(i) - r.velocity(k)).cwiseAbs().maxCoeff());
+    dpsi = std::max(dpsi, std::abs(p.psi[i] - r.psi[k]));
+    moved = std::max(moved, r.velocity(k).norm());
+  }
+  EXPECT_LT(dx, tolerance);
+  EXPECT_LT(dv, tolerance);
+  EXPECT_LT(dpsi, tolerance);
+  EXPECT_GT(moved, 0.05) << "the particles should have moved";
+}
+
+void trajectory_case(bool periodic, PairModel model, Scheme scheme, int heat_substeps) {
+  const System s = testing::fcc_system(7, periodic, 1.5, 0.05, 9, 0.2);  // 1372 particles
+  IntegratorSettings integrator;
+  integrator.dt = 0.005;
+  integrator.scheme = scheme;
+  integrator.heat_substeps = heat_substeps;
+  Simulation par(s.store, s.box, model, integrator, {0.2, 5}, Path::parallel);
+  Simulation ref(s.store, s.box, model, integrator, {0.2, 5}, Path::reference);
+  par.run(100);
+  ref.run(100);
+  EXPECT_GT(par.neighbours().builds(), 1) << "the list should have been rebuilt and reordered";
+  compare_trajectories(par, ref, 1e-9);
+  const Energies ep = par.energies(), er = ref.energies();
+  EXPECT_NEAR_SCALED(ep.potential, er.potential, 1e-9, 1.0);
+  EXPECT_NEAR_SCALED(ep.thermal, er.thermal, 1e-9, 1.0);
+}
+
+TEST(ParallelVsReference, PeriodicTrajectory) {
+  trajectory_case(true, PairModel{}, Scheme::velocity_verlet, 1);
+}
+
+TEST(ParallelVsReference, OpenTrajectorySymmetricHeatSymplecticEuler) {
+  PairModel model;
+  model.heat_scaling = HeatScaling::symmetric;
+  model.material.conductivity = 3.0;
+  trajectory_case(false, model, Scheme::symplectic_euler, 3);
+}
+
+}  // namespace
+}  // namespace molten
