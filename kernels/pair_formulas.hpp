@@ -17,6 +17,7 @@ namespace molten::pair {
 // by parameters and no parameter lookups.
 struct Constants {
   double e_o = 1.0;
+  double two_h_e_o = 24.0;        // 2 h e_o: psi_i + psi_j at which e_ij vanishes
   double inv_2h = 1.0 / 24.0;
   double r_o = 1.0, r_o2 = 1.0;
   int m = 2, n = 4;
@@ -33,6 +34,7 @@ inline Constants Constants::from(const PairModel& model) {
   const Material& p = model.material;
   Constants c;
   c.e_o = p.e_o;
+  c.two_h_e_o = 2.0 * p.h * p.e_o;
   c.inv_2h = 1.0 / (2.0 * p.h);
   c.r_o = p.r_o;
   c.r_o2 = p.r_o * p.r_o;
@@ -49,8 +51,12 @@ inline Constants Constants::from(const PairModel& model) {
   return c;
 }
 
-// Thermoelastic depth, eq. 6.13: e_ij = e_o - (psi_i + psi_j) / (2h).
-inline double depth(double psi_i, double psi_j, const Constants& c) { return c.e_o - (psi_i + psi_j) * c.inv_2h; }
+// Thermoelastic depth, eq. 6.13: e_ij = e_o - (psi_i + psi_j) / (2h), written as
+// (2h e_o - psi_i - psi_j) / (2h) so that it is exactly zero at the validity
+// limit psi_i + psi_j = 2h e_o, with or without FMA contraction.
+inline double depth(double psi_i, double psi_j, const Constants& c) {
+  return (c.two_h_e_o - (psi_i + psi_j)) * c.inv_2h;
+}
 
 struct WeightValue {
   double w;      // w(r)
