@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
-  libeigen3-dev libfftw3-dev libcli11-dev libfmt-dev
+  libeigen3-dev libfftw3-dev libcli11-dev libfmt-dev libtomlplusplus-dev libpng-dev
   libgtest-dev libbenchmark-dev
 )
 

@@ -1,0 +1,1 @@
+# Output and input file formats; sources are added to molten_core.

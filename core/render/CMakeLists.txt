@@ -1,0 +1,1 @@
+# The engine's own PNG renderer; sources are added to molten_core.
