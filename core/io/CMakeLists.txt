@@ -1,1 +1,2 @@
 # Output and input file formats; sources are added to molten_core.
+target_sources(molten_core PRIVATE atomic_file.cpp)
