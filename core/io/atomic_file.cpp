@@ -23,7 +23,10 @@ void fsync_path(const std::filesystem::path& path, int flags) {
 
 void write_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
-  const std::filesystem::path temp = folder / ("." + path.filename().string() + ".tmp." + std::to_string(::getpid()));
+  // Built by appending: GCC 12 warns falsely (-Wrestrict, bug 105329) on "." + string.
+  std::string name(".");
+  name.append(path.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+  const std::filesystem::path temp = folder / name;
   try {
     {
       std::ofstream out(temp, std::ios::binary | std::ios::trunc);
