@@ -6,7 +6,9 @@ target_compile_options(molten_flags INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
   # ISO mode turns contraction off; FMA is allowed explicitly. Results stay
   # independent of the thread count because every particle's sums keep one order.
-  -ffp-contract=fast)
+  -ffp-contract=fast
+  # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105651).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 if(MOLTEN_NATIVE)
   target_compile_options(molten_flags INTERFACE -march=native)

@@ -1,20 +1,32 @@
+file(READ ${PROJECT_SOURCE_DIR}/scenes/beam_melt.toml BEAM_MELT_TOML)
+configure_file(builtin_scenes.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenes/beam_melt.toml)
+
 add_library(molten_core STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp
   box.cpp
   cell_grid.cpp
-  demo.cpp
+  heat_sources.cpp
+  info.cpp
   integrator.cpp
   lattice.cpp
   neighbour_list.cpp
+  objects.cpp
   particle_store.cpp
+  runner.cpp
+  schedule.cpp
   simulation.cpp
-  stability.cpp)
+  stability.cpp
+  validate.cpp)
 add_library(molten::core ALIAS molten_core)
 target_include_directories(molten_core PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(molten_core
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX fmt::fmt
-  PRIVATE molten::flags tomlplusplus::tomlplusplus PNG::PNG)
+  PUBLIC tomlplusplus::tomlplusplus
+  PRIVATE molten::flags PNG::PNG)
 
 add_subdirectory(io)
+add_subdirectory(scene)
 add_subdirectory(render)
 
 add_executable(molten main.cpp)

@@ -8,9 +8,13 @@
 namespace molten {
 
 void CellGrid::build(const ParticleStore& store, const Box& box, double min_cell_size) {
+  build(store.x.data(), store.y.data(), store.z.data(), store.size(), store.id.data(), box, min_cell_size);
+}
+
+void CellGrid::build(const double* x, const double* y, const double* z, std::size_t n, const ParticleId* ids,
+                     const Box& box, double min_cell_size) {
   if (!(min_cell_size > 0.0)) throw std::invalid_argument("cell grid: cell size must be positive");
-  const std::size_t n = store.size();
-  const double* pos[3] = {store.x.data(), store.y.data(), store.z.data()};
+  const double* pos[3] = {x, y, z};
 
   Vec3 lo = box.lo(), hi = box.hi();
   for (int a = 0; a < 3; ++a) {
@@ -27,8 +31,9 @@ void CellGrid::build(const ParticleStore& store, const Box& box, double min_cell
   for (int a = 0; a < 3; ++a) {
     for (std::size_t i = 0; i < n; ++i) {
       if (!std::isfinite(pos[a][i])) {
-        throw std::runtime_error("cell grid: particle id " + std::to_string(store.id[i]) + " has a non-finite " +
-                                 "xyz"[a] + " coordinate");
+        const ParticleId who = ids != nullptr ? ids[i] : static_cast<ParticleId>(i);
+        throw std::runtime_error("cell grid: particle id " + std::to_string(who) + " has a non-finite " + "xyz"[a] +
+                                 " coordinate");
       }
     }
   }

@@ -21,6 +21,9 @@ class CellGrid {
   // max_cells_per_particle * N + 8 by widening cells, so memory stays O(N)
   // however far the particles spread. Throws on a non-finite position.
   void build(const ParticleStore& store, const Box& box, double min_cell_size);
+  // The same from raw coordinates; `ids` (may be null) only name a particle in errors.
+  void build(const double* x, const double* y, const double* z, std::size_t n, const ParticleId* ids, const Box& box,
+             double min_cell_size);
 
   [[nodiscard]] std::array<int, 3> dims() const { return dims_; }
   [[nodiscard]] std::size_t cell_count() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }

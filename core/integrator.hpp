@@ -18,10 +18,16 @@ enum class Scheme {
 
 const char* to_string(Scheme s);
 
-// v += dt F / m.
-void kick(ParticleStore& s, double dt);
-// v += dt_kick F / m, then x += dt_drift v, in one pass.
-void kick_drift(ParticleStore& s, double dt_kick, double dt_drift);
+// Accelerations besides F / m: uniform gravity and viscous drag dv/dt = -drag v.
+struct BodyForces {
+  Vec3 gravity = Vec3::Zero();
+  double drag = 0.0;
+};
+
+// v += dt (F / m + g - drag v).
+void kick(ParticleStore& s, double dt, const BodyForces& body);
+// The kick with dt_kick, then x += dt_drift v, in one pass.
+void kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body);
 // psi += dt d psi / dt: forward Euler on eq. 6.6.
 void heat_euler(ParticleStore& s, double dt);
 

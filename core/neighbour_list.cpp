@@ -48,16 +48,37 @@ void NeighbourList::build(ParticleStore& store, const Box& box) {
     for (std::size_t i = 0; i < n; ++i) c[i] = box.wrap(c[i], a);
   }
 
-  grid_.build(store, box, range());
   if (settings_.reorder_every > 0 && builds_ % settings_.reorder_every == 0) {
+    grid_.build(store.x.data(), store.y.data(), store.z.data(), n, store.id.data(), box, range());
     store.permute(grid_.cell_order());
-    grid_.build(store, box, range());
   }
+  build_lists(store.x.data(), store.y.data(), store.z.data(), n, store.id.data(), box);
+  x0_.assign(store.x.begin(), store.x.end());
+  y0_.assign(store.y.begin(), store.y.end());
+  z0_.assign(store.z.begin(), store.z.end());
+  ++builds_;
+}
 
+void NeighbourList::restore(const ParticleStore& store, const Box& box, std::vector<double> x0,
+                            std::vector<double> y0, std::vector<double> z0, long builds) {
+  const std::size_t n = store.size();
+  if (x0.size() != n || y0.size() != n || z0.size() != n) {
+    throw std::invalid_argument("neighbour list: saved positions do not match the particle count");
+  }
+  box.require_minimum_image(range());
+  build_lists(x0.data(), y0.data(), z0.data(), n, store.id.data(), box);
+  x0_ = std::move(x0);
+  y0_ = std::move(y0);
+  z0_ = std::move(z0);
+  builds_ = builds;
+}
+
+void NeighbourList::build_lists(const double* x, const double* y, const double* z, std::size_t n,
+                                const ParticleId* ids, const Box& box) {
+  grid_.build(x, y, z, n, ids, box, range());
   const double range2 = range() * range();
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
-  const double *x = store.x.data(), *y = store.y.data(), *z = store.z.data();
 
   // Visits i's candidates in stencil order, ascending index within a cell; the
   // same order in the counting and the filling pass.
@@ -91,11 +112,6 @@ void NeighbourList::build(ParticleStore& store, const Box& box) {
     std::uint32_t* out = indices_.data() + offsets_[i];
     scan(i, [&out](std::uint32_t j) { *out++ = j; });
   }
-
-  x0_.assign(store.x.begin(), store.x.end());
-  y0_.assign(store.y.begin(), store.y.end());
-  z0_.assign(store.z.begin(), store.z.end());
-  ++builds_;
 }
 
 std::size_t NeighbourList::bytes() const {

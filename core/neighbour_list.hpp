@@ -36,6 +36,15 @@ class NeighbourList {
   void build(ParticleStore& store, const Box& box);
   // build() if needs_rebuild(); returns whether it rebuilt.
   bool update(ParticleStore& store, const Box& box);
+  // Rebuilds the lists exactly as they were after the last build of a run being
+  // resumed: from the positions at that build, with no wrapping or reordering.
+  void restore(const ParticleStore& store, const Box& box, std::vector<double> x0, std::vector<double> y0,
+               std::vector<double> z0, long builds);
+
+  // Positions at the last build (what a checkpoint must keep to resume bitwise).
+  [[nodiscard]] const std::vector<double>& built_x() const { return x0_; }
+  [[nodiscard]] const std::vector<double>& built_y() const { return y0_; }
+  [[nodiscard]] const std::vector<double>& built_z() const { return z0_; }
 
   [[nodiscard]] std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
   [[nodiscard]] std::uint32_t count(std::size_t i) const {
@@ -54,6 +63,10 @@ class NeighbourList {
   [[nodiscard]] std::size_t bytes() const;
 
  private:
+  // Grid and lists from these positions (the store's, or saved ones).
+  void build_lists(const double* x, const double* y, const double* z, std::size_t n, const ParticleId* ids,
+                   const Box& box);
+
   double cutoff_ = 0.0;
   NeighbourSettings settings_;
   long builds_ = 0;

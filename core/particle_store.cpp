@@ -1,5 +1,6 @@
 #include "particle_store.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace molten {
@@ -31,6 +32,11 @@ std::size_t ParticleStore::add(const ParticleInit& p) {
   psi[i] = p.psi;
   material[i] = p.material;
   return i;
+}
+
+void ParticleStore::sync_next_id() {
+  next_id_ = 0;
+  for (const ParticleId pid : id) next_id_ = std::max(next_id_, pid + 1);
 }
 
 void ParticleStore::permute(std::span<const std::uint32_t> order) {

@@ -59,6 +59,10 @@ class ParticleStore {
   // Grows or shrinks every column to n particles; new particles get fresh ids.
   void resize(std::size_t n);
 
+  // After ids were written straight into the id column (a file reader), makes
+  // the next add() or resize() hand out ids above every id present.
+  void sync_next_id();
+
   // Reorders every column: new index i holds the particle that was at order[i].
   // `order` must be a permutation of 0..size()-1.
   void permute(std::span<const std::uint32_t> order);

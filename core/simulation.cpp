@@ -16,13 +16,24 @@ NonFiniteError::NonFiniteError(long step_, const NonFinite& what)
       where(what) {}
 
 Simulation::Simulation(ParticleStore store, Box box, PairModel model, IntegratorSettings integrator,
-                       NeighbourSettings neighbours, Path path)
+                       NeighbourSettings neighbours, Path path, Environment environment)
+    : Simulation(Resuming{}, std::move(store), box, std::move(model), integrator, neighbours, path,
+                 std::move(environment)) {
+  list_.build(store_, box_);
+  evaluate(features_);
+  check_finite();
+}
+
+Simulation::Simulation(Resuming, ParticleStore store, Box box, PairModel model, IntegratorSettings integrator,
+                       NeighbourSettings neighbours, Path path, Environment environment)
     : store_(std::move(store)),
       box_(box),
       kernel_(model),
       integrator_(integrator),
       list_(model.cutoff(), neighbours),
-      path_(path) {
+      path_(path),
+      environment_(std::move(environment)),
+      ledger_(environment_.objects, environment_.heat) {
   if (!(integrator_.dt > 0.0) || !std::isfinite(integrator_.dt)) {
     throw std::invalid_argument("integrator: dt must be positive and finite");
   }
@@ -36,9 +47,38 @@ Simulation::Simulation(ParticleStore store, Box box, PairModel model, Integrator
   features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false}, psi_zero && !heat);
   heat_features_ = select_features(kernel_.model(), {false, true, false}, false);
   box_.require_minimum_image(list_.range());
-  list_.build(store_, box_);
-  evaluate(features_);
-  check_finite();
+}
+
+Simulation Simulation::resume(RunState state, Box box, PairModel model, IntegratorSettings integrator,
+                              NeighbourSettings neighbours, Path path, Environment environment) {
+  Simulation sim(Resuming{}, std::move(state.store), box, std::move(model), integrator, neighbours, path,
+                 std::move(environment));
+  if (state.ledger.size() != sim.ledger_.size()) {
+    throw std::invalid_argument("resume: the saved heat ledger has " + std::to_string(state.ledger.size()) +
+                                " entries, the scene's " + std::to_string(sim.ledger_.size()));
+  }
+  sim.step_ = state.step;
+  sim.time_ = state.time;
+  sim.ledger_.energy() = std::move(state.ledger);
+  sim.source_power_ = std::move(state.source_power);
+  sim.list_.restore(sim.store_, sim.box_, std::move(state.built_x), std::move(state.built_y),
+                    std::move(state.built_z), state.list_builds);
+  sim.check_finite();
+  return sim;
+}
+
+RunState Simulation::state() const {
+  RunState s;
+  s.store = store_;
+  s.step = step_;
+  s.time = time_;
+  s.list_builds = list_.builds();
+  s.built_x = list_.built_x();
+  s.built_y = list_.built_y();
+  s.built_z = list_.built_z();
+  s.ledger = ledger_.energy();
+  s.source_power = source_power_;
+  return s;
 }
 
 void Simulation::evaluate(KernelFeatures features) {
@@ -50,29 +90,36 @@ void Simulation::evaluate(KernelFeatures features) {
     last_potential_ = reference::pair_kernel(kernel_.model(), box_, store_).potential_energy;
     if (!features.force) store_.fx = fx, store_.fy = fy, store_.fz = fz;
     if (!features.heat) store_.heat_rate = rate;
+    if (features.heat) update_temperatures(kernel_.model(), store_);
+  }
+  if (features.heat) {
+    source_power_ = apply_heat_sources(store_, environment_.objects, environment_.heat, time_,
+                                       environment_.particle_radius);
   }
 }
 
 void Simulation::step() {
   const double dt = integrator_.dt;
   const bool verlet = integrator_.scheme == Scheme::velocity_verlet;
+  const BodyForces& body = environment_.body;
   if (integrator_.mechanics) {
-    kick_drift(store_, verlet ? 0.5 * dt : dt, dt);
+    kick_drift(store_, verlet ? 0.5 * dt : dt, dt, body);
+    resolve_contacts(store_, environment_.objects, time_ + dt, environment_.particle_radius);
     if (path_ == Path::parallel) list_.update(store_, box_);
   }
   if (integrator_.heat) {
     const int substeps = integrator_.heat_substeps;
     const double h = dt / substeps;
-    heat_euler(store_, h);
-    for (int s = 1; s < substeps; ++s) {
-      evaluate(heat_features_);
+    for (int s = 0; s < substeps; ++s) {
+      if (s > 0) evaluate(heat_features_);
       heat_euler(store_, h);
+      ledger_.book(source_power_, h);
     }
   }
-  evaluate(features_);
-  if (integrator_.mechanics && verlet) kick(store_, 0.5 * dt);
   ++step_;
   time_ += dt;
+  evaluate(features_);
+  if (integrator_.mechanics && verlet) kick(store_, 0.5 * dt, body);
   check_finite();
 }
 
@@ -88,11 +135,11 @@ Energies Simulation::energies() {
   KernelFeatures f = features_;
   f.force = true;
   f.energy = true;
-  const AlignedBuffer<double> fx = store_.fx, fy = store_.fy, fz = store_.fz;
-  const AlignedBuffer<double> rate = store_.heat_rate, n_nb = store_.n_neighbours;
+  f.heat = false;  // psi still sets the depth: thermoelastic stays as the run has it
+  const AlignedBuffer<double> fx = store_.fx, fy = store_.fy, fz = store_.fz, n_nb = store_.n_neighbours;
   evaluate(canonical(f));
   store_.fx = fx, store_.fy = fy, store_.fz = fz;
-  store_.heat_rate = rate, store_.n_neighbours = n_nb;
+  store_.n_neighbours = n_nb;
 
   Energies e;
   e.potential = last_potential_;
@@ -105,11 +152,30 @@ Energies Simulation::energies() {
 }
 
 StabilityEstimate Simulation::stability() const {
-  if (path_ == Path::parallel) return estimate_stability(store_, box_, kernel_.model(), list_);
-  NeighbourList list(kernel_.model().cutoff(), {list_.settings().skin, 0});
-  ParticleStore copy = store_;
-  list.build(copy, box_);
-  return estimate_stability(copy, box_, kernel_.model(), list);
+  StabilityEstimate e;
+  if (path_ == Path::parallel) {
+    e = estimate_stability(store_, box_, kernel_.model(), list_);
+  } else {
+    NeighbourList list(kernel_.model().cutoff(), {list_.settings().skin, 0});
+    ParticleStore copy = store_;
+    list.build(copy, box_);
+    e = estimate_stability(copy, box_, kernel_.model(), list);
+  }
+  // A contact conductance G adds G / (sigma m) to a touching particle's rate:
+  // bound it over all particles, which may all touch some time.
+  double g_max = environment_.heat.dissipation;
+  for (const CollisionObject& o : environment_.objects) {
+    if (o.heat) g_max = std::max(g_max, o.heat->conductance + environment_.heat.dissipation);
+  }
+  if (g_max > 0.0 && !store_.empty()) {
+    double c_max = 0.0;
+    for (std::size_t i = 0; i < store_.size(); ++i) {
+      const double sigma = store_.has_specific_heat() ? store_.specific_heat[i] : model().material.specific_heat;
+      c_max = std::max(c_max, 1.0 / (sigma * store_.mass[i]));
+    }
+    e.dt_heat = 2.0 / (2.0 / e.dt_heat + g_max * c_max);
+  }
+  return e;
 }
 
 }  // namespace molten

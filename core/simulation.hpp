@@ -3,12 +3,14 @@
 // the integrator, advanced step by step through the parallel or the reference path.
 //
 // One step (velocity Verlet; symplectic Euler kicks a whole dt and skips the last kick):
-//   1. v += dt/2 F / m, x += dt v                    (kick_drift)
-//   2. rebuild the neighbour list if needed          (parallel path)
-//   3. psi += dt/S * dpsi/dt, S heat substeps        (eq. 6.6; substeps 2..S rerun a heat-only kernel)
-//   4. F, dpsi/dt, n_i at (x, psi) of step n+1       (the fused kernel)
-//   5. v += dt/2 F / m
-//   6. stop with NonFiniteError if any x, v, F, psi or dpsi/dt is not finite (also checked
+//   1. v += dt/2 (F/m + g - drag v), x += dt v       (kick_drift)
+//   2. contacts with collision objects at t + dt     (resolve_contacts)
+//   3. rebuild the neighbour list if needed          (parallel path)
+//   4. psi += dt/S * dpsi/dt, S heat substeps        (eq. 6.6; substeps 2..S rerun a heat-only kernel);
+//      the heat ledger books each source's share
+//   5. F, dpsi/dt (pair sum, then sources), n_i at (x, psi, t) of step n+1
+//   6. v += dt/2 (F/m + g - drag v)
+//   7. stop with NonFiniteError if any x, v, F, psi or dpsi/dt is not finite (also checked
 //      after the first evaluation, as step 0, so a bad initial state names its own particle)
 // The stored F, dpsi/dt and n_i therefore always belong to the current (x, psi).
 
@@ -16,7 +18,9 @@
 #include <string>
 
 #include "box.hpp"
+#include "heat_sources.hpp"
 #include "integrator.hpp"
+#include "objects.hpp"
 #include "neighbour_list.hpp"
 #include "particle_store.hpp"
 #include "stability.hpp"
@@ -36,11 +40,31 @@ struct IntegratorSettings {
   bool heat = true;       // integrate psi (off: psi is frozen and no heat code runs)
 };
 
+// What surrounds the particles: body forces, collision objects, heat sources.
+struct Environment {
+  BodyForces body;
+  std::vector<CollisionObject> objects;
+  HeatSources heat;
+  double particle_radius = 0.5;  // contact radius against objects (r_o / 2)
+};
+
 struct Energies {
   double kinetic = 0.0;    // E_K = sum 1/2 m v^2
   double potential = 0.0;  // E_P, each pair once
   double thermal = 0.0;    // sum psi
   [[nodiscard]] double mechanical() const { return kinetic + potential; }
+};
+
+// Everything that changes during a run, beyond what the scene defines: what a
+// checkpoint holds. Restoring it continues bitwise like the uninterrupted run.
+struct RunState {
+  ParticleStore store;  // includes F, d psi/dt and n_i of the current state
+  long step = 0;
+  double time = 0.0;
+  long list_builds = 0;
+  std::vector<double> built_x, built_y, built_z;  // positions at the last list build
+  std::vector<double> ledger;                     // HeatLedger::energy()
+  std::vector<double> source_power;               // ledger entries' power at the current state
 };
 
 class NonFiniteError : public std::runtime_error {
@@ -53,7 +77,12 @@ class NonFiniteError : public std::runtime_error {
 class Simulation {
  public:
   Simulation(ParticleStore store, Box box, PairModel model, IntegratorSettings integrator = {},
-             NeighbourSettings neighbours = {}, Path path = Path::parallel);
+             NeighbourSettings neighbours = {}, Path path = Path::parallel, Environment environment = {});
+
+  // Continues a run from a saved state, with the scene's model and settings.
+  static Simulation resume(RunState state, Box box, PairModel model, IntegratorSettings integrator,
+                           NeighbourSettings neighbours, Path path, Environment environment);
+  [[nodiscard]] RunState state() const;
 
   void step();
   void run(long steps);
@@ -68,12 +97,17 @@ class Simulation {
   [[nodiscard]] const PairModel& model() const { return kernel_.model(); }
   [[nodiscard]] const IntegratorSettings& integrator() const { return integrator_; }
   [[nodiscard]] const NeighbourList& neighbours() const { return list_; }
+  [[nodiscard]] const Environment& environment() const { return environment_; }
+  [[nodiscard]] const HeatLedger& ledger() const { return ledger_; }
   [[nodiscard]] KernelFeatures features() const { return features_; }
   [[nodiscard]] Path path() const { return path_; }
   [[nodiscard]] long step_count() const { return step_; }
   [[nodiscard]] double time() const { return time_; }
 
  private:
+  struct Resuming {};
+  Simulation(Resuming, ParticleStore store, Box box, PairModel model, IntegratorSettings integrator,
+             NeighbourSettings neighbours, Path path, Environment environment);
   void evaluate(KernelFeatures features);  // runs the path's kernel at the current state
   void check_finite() const;
 
@@ -83,6 +117,9 @@ class Simulation {
   IntegratorSettings integrator_;
   NeighbourList list_;
   Path path_;
+  Environment environment_;
+  HeatLedger ledger_;
+  std::vector<double> source_power_;  // ledger entries' power at the current state
   KernelFeatures features_;       // the step's kernel
   KernelFeatures heat_features_;  // heat-only kernel for substeps 2..S
   long step_ = 0;

@@ -26,7 +26,8 @@ struct StabilityEstimate {
   [[nodiscard]] int heat_substeps_for(double dt, double safety = 0.9) const;
 };
 
-// Needs an up-to-date list and n_neighbours from the last kernel call.
+// Needs an up-to-date list and n_neighbours from the last kernel call. Covers
+// the pair terms only; Simulation::stability() adds the heat sources' conductances.
 StabilityEstimate estimate_stability(const ParticleStore& store, const Box& box, const PairModel& model,
                                      const NeighbourList& list);
 

@@ -20,6 +20,7 @@ struct KernelFeatures {
   WeightKind weight = WeightKind::cubic;
   Exponents exponents = Exponents::m2n4;
   HeatNorm norm = HeatNorm::per_particle;
+  bool damping = false;       // pair damping along bonds (reads velocities)
 
   constexpr bool operator==(const KernelFeatures&) const = default;
 };
@@ -32,6 +33,7 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
     f.thermoelastic = false;
     f.weight = WeightKind::cubic;
     f.exponents = Exponents::m2n4;
+    f.damping = false;
   }
   if (!f.heat) f.norm = HeatNorm::per_particle;
   if (f.heat) f.thermoelastic = true;
@@ -41,14 +43,14 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
 constexpr bool instantiable(KernelFeatures f) { return (f.force || f.heat) && canonical(f) == f; }
 
 // Dense index over all combinations, for the dispatch table.
-inline constexpr std::uint32_t kFeatureCombinations = 128;
+inline constexpr std::uint32_t kFeatureCombinations = 256;
 
 constexpr std::uint32_t feature_index(KernelFeatures f) {
   return static_cast<std::uint32_t>(f.force) | static_cast<std::uint32_t>(f.heat) << 1 |
          static_cast<std::uint32_t>(f.energy) << 2 | static_cast<std::uint32_t>(f.thermoelastic) << 3 |
          static_cast<std::uint32_t>(f.weight == WeightKind::none) << 4 |
          static_cast<std::uint32_t>(f.exponents == Exponents::general) << 5 |
-         static_cast<std::uint32_t>(f.norm == HeatNorm::symmetric) << 6;
+         static_cast<std::uint32_t>(f.norm == HeatNorm::symmetric) << 6 | static_cast<std::uint32_t>(f.damping) << 7;
 }
 
 constexpr KernelFeatures features_from_index(std::uint32_t i) {
@@ -60,9 +62,10 @@ constexpr KernelFeatures features_from_index(std::uint32_t i) {
   f.weight = (i & 16u) != 0 ? WeightKind::none : WeightKind::cubic;
   f.exponents = (i & 32u) != 0 ? Exponents::general : Exponents::m2n4;
   f.norm = (i & 64u) != 0 ? HeatNorm::symmetric : HeatNorm::per_particle;
+  f.damping = (i & 128u) != 0;
   return f;
 }
 
-static_assert(feature_index(features_from_index(77)) == 77);
+static_assert(feature_index(features_from_index(177)) == 177);
 
 }  // namespace molten

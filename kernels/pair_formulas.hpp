@@ -26,6 +26,7 @@ struct Constants {
   double r_a = 1.0, inv_width = 1.0;  // cubic weight: 1 / (r_b - r_a)
   double cutoff2 = 3.0;           // membership: r^2 < cutoff2 (kMembershipTolerance applied)
   double heat_factor = 4.0;       // k times the geometric factor: 4 (seed, symmetric) or 2d (dimension)
+  double pair_damping = 0.0;      // gamma of the bond dashpot
 
   static Constants from(const PairModel& model);
 };
@@ -48,6 +49,7 @@ inline Constants Constants::from(const PairModel& model) {
   c.cutoff2 = rc * rc * (1.0 - kMembershipTolerance);
   const double geometric = model.heat_scaling == HeatScaling::dimension ? 2.0 * model.dimension : 4.0;
   c.heat_factor = p.conductivity * geometric;
+  c.pair_damping = model.pair_damping;
   return c;
 }
 
@@ -119,6 +121,16 @@ inline PairTerms pair_terms(double r2, double e, const Constants& c) {
     const Shape s = mn_shape<E>(r2, inv_r, c);
     return {e * s.phi, e * s.dphi_over_r};
   }
+}
+
+// Pair damping: a dashpot along the bond, scaled by the weight, so the force on
+// i is damping_over_r2 * d with damping_over_r2 = gamma w(r) ((v_j - v_i) . d) / r^2.
+// It opposes relative motion along the bond only, and conserves momentum.
+template <WeightKind W>
+inline double damping_over_r2(double r2, double dv_dot_d, const Constants& c) {
+  double w = 1.0;
+  if constexpr (W == WeightKind::cubic) w = cubic_weight(std::sqrt(r2), c).w;
+  return c.pair_damping * w * dv_dot_d / r2;
 }
 
 // One neighbour's term of the heat sum, eq. 6.7 without its constant factors:

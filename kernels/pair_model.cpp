@@ -19,6 +19,7 @@ void PairModel::validate() const {
   require(p.specific_heat > 0.0, "specific_heat must be positive");
   require(p.conductivity >= 0.0, "conductivity must be >= 0");
   require(dimension == 2 || dimension == 3, "dimension must be 2 or 3");
+  require(std::isfinite(pair_damping) && pair_damping >= 0.0, "pair damping must be >= 0");
   if (p.weight == WeightKind::cubic) {
     require(p.r_a > 0.0, "r_a must be positive");
     require(p.r_b > p.r_a, "r_b must exceed r_a (got r_a = " + std::to_string(p.r_a) +

@@ -35,6 +35,7 @@ struct PairModel {
   Material material;
   HeatScaling heat_scaling = HeatScaling::seed;
   int dimension = 3;  // d of the `dimension` scaling: 2 for a sheet, 3 for a volume
+  double pair_damping = 0.0;  // gamma of the bond dashpot (0: off)
 
   // The interaction range: r_b for the cubic weight, r_c for `none`.
   [[nodiscard]] double cutoff() const {

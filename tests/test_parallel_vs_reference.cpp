@@ -44,6 +44,9 @@ std::vector<Variant> variants() {
   general.material.n = 6;
   general.material.conductivity = 2.5;
   v.push_back({"m = 3, n = 6", general});
+  PairModel damped;
+  damped.pair_damping = 0.7;
+  v.push_back({"pair damping", damped});
   return v;
 }
 
@@ -82,6 +85,26 @@ TEST(ParallelVsReference, PeriodicBlockOneEvaluation) {
 TEST(ParallelVsReference, OpenBlockOneEvaluation) {
   const System s = testing::fcc_system(9, false, 1.5, 0.08);
   for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, ForcesSumToZeroInPeriodicBox) {
+  // Newton's third law pair by pair, damping included: no net force on the system.
+  const System s = testing::fcc_system(8, true, 1.5, 0.08);
+  for (const Variant& v : variants()) {
+    SCOPED_TRACE(v.name);
+    ParticleStore store = s.store;
+    NeighbourList list(v.model.cutoff(), {0.2, 0});
+    list.build(store, s.box);
+    ParallelPairKernel(v.model)(select_features(v.model, {true, false, false}, false), s.box, list, store);
+    Vec3 total = Vec3::Zero();
+    double largest = 0.0;
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      total += store.force(i);
+      largest = std::max(largest, store.force(i).norm());
+    }
+    EXPECT_LT(total.norm(), 1e-12 * largest * static_cast<double>(store.size()));
+    EXPECT_GT(largest, 0.1);
+  }
 }
 
 TEST(ParallelVsReference, PerParticleSpecificHeat) {

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -24,13 +25,16 @@ void fsync_path(const std::filesystem::path& path, int flags) {
 void write_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : std::filesystem::path(".");
   // Built by appending: GCC 12 warns falsely (-Wrestrict, bug 105329) on "." + string.
+  // Unique per process and per call, so concurrent writers never share a temporary.
+  static std::atomic<unsigned> serial{0};
   std::string name(".");
   name.append(path.filename().string()).append(".tmp.").append(std::to_string(::getpid()));
+  name.append(".").append(std::to_string(serial.fetch_add(1)));
   const std::filesystem::path temp = folder / name;
   try {
     {
       std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-      if (!out) throw FileError("cannot create " + temp.string() + ": " + reason());
+      if (!out) throw FileError("cannot write " + path.string() + ": " + reason());
       out.exceptions(std::ios::badbit | std::ios::failbit);
       write(out);
       out.flush();

@@ -12,7 +12,9 @@ using KernelFn = KernelResult (*)(const pair::Constants&, const Box&, const Neig
 KernelFn find_kernel(KernelFeatures f);
 
 KernelFn find_force_heat_kernel(KernelFeatures f);
+KernelFn find_force_heat_damping_kernel(KernelFeatures f);
 KernelFn find_force_kernel(KernelFeatures f);
+KernelFn find_force_damping_kernel(KernelFeatures f);
 KernelFn find_heat_kernel(KernelFeatures f);
 
 }  // namespace molten::parallel

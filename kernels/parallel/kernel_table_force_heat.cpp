@@ -5,7 +5,7 @@ namespace molten::parallel {
 
 KernelFn find_force_heat_kernel(KernelFeatures f) {
   static constexpr auto table =
-      table_slice<true, true>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
+      table_slice<true, true, false>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
   return table[feature_index(f)];
 }
 

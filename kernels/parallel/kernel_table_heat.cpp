@@ -5,7 +5,7 @@ namespace molten::parallel {
 
 KernelFn find_heat_kernel(KernelFeatures f) {
   static constexpr auto table =
-      table_slice<false, true>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
+      table_slice<false, true, false>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
   return table[feature_index(f)];
 }
 

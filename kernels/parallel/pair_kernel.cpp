@@ -34,8 +34,8 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
 namespace molten::parallel {
 
 KernelFn find_kernel(KernelFeatures f) {
-  if (f.force && f.heat) return find_force_heat_kernel(f);
-  if (f.force) return find_force_kernel(f);
+  if (f.force && f.heat) return f.damping ? find_force_heat_damping_kernel(f) : find_force_heat_kernel(f);
+  if (f.force) return f.damping ? find_force_damping_kernel(f) : find_force_kernel(f);
   if (f.heat) return find_heat_kernel(f);
   return nullptr;
 }

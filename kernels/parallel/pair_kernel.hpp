@@ -24,7 +24,7 @@ namespace molten::parallel {
 
 // Writes fx, fy, fz (if F.force), heat_rate (if F.heat) and n_neighbours (unless
 // F.norm is symmetric, which reads n_neighbours from count_neighbours()).
-// Reads x, y, z, psi (if thermoelastic) and theta (if heat).
+// Reads x, y, z, psi (if thermoelastic), theta (if heat) and v (if damping).
 template <KernelFeatures F>
 KernelResult pair_kernel(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
 

@@ -21,6 +21,7 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   const double* psi = s.psi.data();
   const double* theta = s.theta.data();
+  const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
   double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data();
   double* heat_rate = s.heat_rate.data();
   double* n_nb = s.n_neighbours.data();
@@ -39,11 +40,12 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
       const double xi = x[i], yi = y[i], zi = z[i];
       const double psi_i = F.thermoelastic ? psi[i] : 0.0;
       const double theta_i = F.heat ? theta[i] : 0.0;
+      const double vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
       const double n_i = symmetric ? n_nb[i] : 0.0;
       const std::uint32_t* row = list.row(i);
       const std::uint32_t count = list.count(i);
       double fxi = 0.0, fyi = 0.0, fzi = 0.0, heat = 0.0, members = 0.0, energy_i = 0.0;
-      // Per pair: gathers x, y, z (+ psi, theta); ~45 flops with heat and the cubic weight.
+      // Per pair: gathers x, y, z (+ psi, theta, v); ~45 flops with heat and the cubic weight.
 #pragma omp simd reduction(+ : fxi, fyi, fzi, heat, members, energy_i)
       for (std::uint32_t k = 0; k < count; ++k) {
         const std::uint32_t j = row[k];
@@ -57,7 +59,12 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
         if constexpr (F.force) {
           const double e = F.thermoelastic ? pair::depth(psi_i, psi[j], c) : c.e_o;
           const pair::PairTerms t = pair::pair_terms<F.exponents, F.weight>(r2, e, c);
-          const double fr = inside ? t.force_over_r : 0.0;
+          double f_over_r = t.force_over_r;
+          if constexpr (F.damping) {
+            const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
+            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, c);
+          }
+          const double fr = inside ? f_over_r : 0.0;
           fxi += fr * dx;
           fyi += fr * dy;
           fzi += fr * dz;
@@ -96,20 +103,20 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
 
 namespace molten::parallel {
 
-template <bool Force, bool Heat, std::uint32_t I>
+template <bool Force, bool Heat, bool Damping, std::uint32_t I>
 constexpr KernelFn table_entry() {
   constexpr KernelFeatures f = features_from_index(I);
-  if constexpr (f.force == Force && f.heat == Heat && instantiable(f)) {
+  if constexpr (f.force == Force && f.heat == Heat && f.damping == Damping && instantiable(f)) {
     return &pair_kernel<f>;
   } else {
     return nullptr;
   }
 }
 
-// The slice of the dispatch table whose kernels have these force/heat bits.
-template <bool Force, bool Heat, std::uint32_t... I>
+// The slice of the dispatch table whose kernels have these force, heat and damping bits.
+template <bool Force, bool Heat, bool Damping, std::uint32_t... I>
 constexpr std::array<KernelFn, sizeof...(I)> table_slice(std::integer_sequence<std::uint32_t, I...>) {
-  return {table_entry<Force, Heat, I>()...};
+  return {table_entry<Force, Heat, Damping, I>()...};
 }
 
 }  // namespace molten::parallel

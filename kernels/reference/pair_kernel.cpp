@@ -15,6 +15,11 @@ pair::PairTerms terms(const PairModel& model, double r2, double e, const pair::C
   return pair::pair_terms<Exponents::general, WeightKind::none>(r2, e, c);
 }
 
+double damping(const PairModel& model, double r2, double dv_dot_d, const pair::Constants& c) {
+  if (model.material.weight == WeightKind::cubic) return pair::damping_over_r2<WeightKind::cubic>(r2, dv_dot_d, c);
+  return pair::damping_over_r2<WeightKind::none>(r2, dv_dot_d, c);
+}
+
 }  // namespace
 
 KernelResult pair_kernel(const PairModel& model, const Box& box, ParticleStore& s, const NeighbourSets& sets) {
@@ -41,7 +46,8 @@ KernelResult pair_kernel(const PairModel& model, const Box& box, ParticleStore& 
       const double r2 = d.squaredNorm();
       const double e = pair::depth(s.psi[i], s.psi[j], c);
       const pair::PairTerms t = terms(model, r2, e, c);
-      force += t.force_over_r * d;
+      const double dv_dot_d = (s.velocity(j) - s.velocity(i)).dot(d);
+      force += (t.force_over_r + damping(model, r2, dv_dot_d, c)) * d;
       if (j > i) energy += t.energy;  // each pair once
 
       double flow = pair::heat_term(theta_i, temperature_of(s, model, j), r2);

@@ -12,7 +12,7 @@
 
 namespace molten::reference {
 
-// Computes, for every particle, the force (fx, fy, fz), the heat rate
+// Computes, for every particle, the force (fx, fy, fz, pair damping included), the heat rate
 // d psi / dt of eq. 6.7 (heat_rate), n_i (n_neighbours) and returns E_P with
 // each pair counted once. Temperatures come from psi, mass and the material's
 // or the particle's specific heat; the theta column is not read.

@@ -1,0 +1,41 @@
+#include "info.hpp"
+
+#include <fmt/core.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "scene/scene_builder.hpp"
+
+namespace molten {
+
+void print_scene_info(const scene::Scene& scene, std::FILE* out) {
+  Simulation sim = scene::build_simulation(scene);
+  const std::size_t n = sim.store().size();
+  const StabilityEstimate est = sim.stability();
+  const KernelFeatures f = sim.features();
+  const double per_particle =
+      static_cast<double>(sim.store().bytes() + sim.neighbours().bytes()) / static_cast<double>(std::max<std::size_t>(n, 1));
+
+  fmt::print(out, "scene        {} ({})\n", scene.name, scene.file);
+  if (!scene.description.empty()) fmt::print(out, "             {}\n", scene.description);
+  fmt::print(out, "particles    {}\n", n);
+  fmt::print(out, "memory       {:.1f} MiB ({:.0f} bytes per particle: store and neighbour lists)\n",
+             per_particle * static_cast<double>(n) / (1024.0 * 1024.0), per_particle);
+  fmt::print(out, "neighbours   {:.1f} listed per particle (range {:.4g} {})\n",
+             static_cast<double>(sim.neighbours().pair_entries()) / static_cast<double>(std::max<std::size_t>(n, 1)),
+             sim.neighbours().range(), scene.units.length);
+  fmt::print(out, "time step    dt = {} {}; stable below {:.4g} (mechanics), {:.4g} (heat); heat substeps {}\n",
+             scene.integrator.dt, scene.units.time, est.dt_mechanics, est.dt_heat, sim.integrator().heat_substeps);
+  fmt::print(out, "run          {} steps, {} {}\n", scene.steps, static_cast<double>(scene.steps) * scene.integrator.dt,
+             scene.units.time);
+  fmt::print(out, "kernel       force {}, heat {}, thermoelastic {}, weight {}, exponents {}, heat norm {}, damping {}\n",
+             f.force ? "on" : "off", f.heat ? "on" : "off", f.thermoelastic ? "on" : "off", to_string(f.weight),
+             f.exponents == Exponents::m2n4 ? "m=2,n=4 fast path" : "general",
+             f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off");
+  fmt::print(out, "heat scaling {}\n", to_string(scene.model.heat_scaling));
+  fmt::print(out, "objects      {}; region sources {}; dissipation {}\n", scene.environment.objects.size(),
+             scene.environment.heat.regions.size(), scene.environment.heat.dissipation);
+}
+
+}  // namespace molten

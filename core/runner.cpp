@@ -1,0 +1,236 @@
+#include "runner.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "frame.hpp"
+#include "io/checkpoint.hpp"
+#include "io/csv_table.hpp"
+#include "io/lammps_data.hpp"
+#include "io/vtk.hpp"
+#include "io/xyz.hpp"
+#include "render/png_writer.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene_builder.hpp"
+
+namespace molten {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+struct Temperatures {
+  double mean = 0.0, max = 0.0;
+};
+
+Temperatures temperatures(const FrameView& f) {
+  Temperatures t;
+  const std::size_t n = f.store.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const double theta = f.temperature(i);
+    t.mean += theta;
+    t.max = i == 0 ? theta : std::max(t.max, theta);
+  }
+  if (n > 0) t.mean /= static_cast<double>(n);
+  return t;
+}
+
+// The thermo table's columns (docs/scene-format.md, "Outputs").
+const std::vector<std::string> kThermoColumns = {
+    "step",      "time",     "kinetic", "potential", "total",       "sum_psi", "heat_in", "heat_out",
+    "imbalance", "T_mean",   "T_max",   "n_mean",    "n_min",       "n_max",   "wall_s"};
+
+class Outputs {
+ public:
+  Outputs(const scene::Scene& scene, const Simulation& sim, double psi0, bool resumed)
+      : scene_(scene), dir_(scene.outputs.dir), psi0_(psi0) {
+    fs::create_directories(dir_);
+    if (scene.outputs.frames_every > 0) fs::create_directories(dir_ / "frames");
+    fs::create_directories(dir_ / "checkpoints");
+    if (scene.outputs.thermo_every > 0) {
+      const std::string name =
+          resumed ? fmt::format("thermo-from-{:09d}.csv", sim.step_count()) : std::string("thermo.csv");
+      thermo_ = std::make_unique<io::CsvTable>(dir_ / name, kThermoColumns);
+    }
+    settings_.width = scene.outputs.camera.width;
+    settings_.height = scene.outputs.camera.height;
+    settings_.t_min = scene.outputs.camera.t_min;
+    settings_.t_max = scene.outputs.camera.t_max;
+    settings_.particle_radius = scene.environment.particle_radius;
+    const scene::Camera& c = scene.outputs.camera;
+    if (c.automatic) {
+      settings_.camera = render::default_camera(frame(sim), settings_);  // fixed for the whole film
+    } else {
+      settings_.camera = render::Camera{c.position, c.look_at, c.up, c.fov_degrees};
+    }
+  }
+
+  FrameView frame(const Simulation& sim) const {
+    return FrameView{sim.store(), sim.box(), sim.step_count(), sim.time(), scene_.model.material.specific_heat};
+  }
+
+  void thermo(Simulation& sim, double wall) {
+    if (!thermo_) return;
+    const Energies e = sim.energies();
+    const FrameView f = frame(sim);
+    const Temperatures t = temperatures(f);
+    const ParticleStore& s = sim.store();
+    double n_sum = 0.0, n_min = s.empty() ? 0.0 : s.n_neighbours[0], n_max = n_min;
+    for (double v : s.n_neighbours) {
+      n_sum += v;
+      n_min = std::min(n_min, v);
+      n_max = std::max(n_max, v);
+    }
+    const HeatLedger& ledger = sim.ledger();
+    const double imbalance = e.thermal - psi0_ - ledger.total();
+    thermo_->append({static_cast<double>(sim.step_count()), sim.time(), e.kinetic, e.potential, e.mechanical(),
+                     e.thermal, ledger.entered(), ledger.left(), imbalance, t.mean, t.max,
+                     s.empty() ? 0.0 : n_sum / static_cast<double>(s.size()), n_min, n_max, wall});
+  }
+
+  void frames(const Simulation& sim) {
+    const FrameView f = frame(sim);
+    const fs::path stem = dir_ / "frames" / fmt::format("frame-{:09d}", sim.step_count());
+    if (scene_.outputs.xyz) io::write_xyz(fs::path(stem).replace_extension(".xyz"), f);
+    if (scene_.outputs.vtk) io::write_vtk(fs::path(stem).replace_extension(".vtk"), f);
+    if (scene_.outputs.lammps) io::write_lammps_data(fs::path(stem).replace_extension(".data"), f);
+    if (scene_.outputs.png) render::write_png(fs::path(stem).replace_extension(".png"), render::render(f, settings_));
+  }
+
+  fs::path checkpoint(const Simulation& sim) {
+    const fs::path path = dir_ / "checkpoints" / fmt::format("step-{:09d}.ckpt", sim.step_count());
+    io::write_checkpoint(path, {scene_.name, sim.integrator().dt, sim.state()});
+    return path;
+  }
+
+  [[nodiscard]] const fs::path& dir() const { return dir_; }
+
+ private:
+  const scene::Scene& scene_;
+  fs::path dir_;
+  double psi0_;
+  std::unique_ptr<io::CsvTable> thermo_;
+  render::RenderSettings settings_;
+};
+
+class Progress {
+ public:
+  Progress(std::FILE* log, bool enabled, long first, long last)
+      : log_(log), enabled_(enabled), tty_(::isatty(::fileno(log)) != 0), first_(first), last_(last) {}
+
+  void update(const Simulation& sim, const FrameView& f, bool force = false) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - shown_).count();
+    if (!force && since < (tty_ ? 0.2 : 10.0)) return;
+    shown_ = now;
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    const long done = sim.step_count() - first_, total = std::max(1L, last_ - first_);
+    const double rate = elapsed > 0.0 ? static_cast<double>(done) * static_cast<double>(sim.store().size()) / elapsed : 0.0;
+    const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+    const Temperatures t = temperatures(f);
+    const double fraction = static_cast<double>(done) / static_cast<double>(total);
+    const std::string line = fmt::format("step {}/{}  t = {:.4g}  {:.3g} particle-steps/s  ETA {:.0f} s  T mean {:.4g} max {:.4g}",
+                                         sim.step_count(), last_, sim.time(), rate, eta, t.mean, t.max);
+    if (tty_) {
+      const int width = 24, filled = static_cast<int>(fraction * width);
+      fmt::print(log_, "\r[{}{}] {:3.0f}%  {}\033[K", std::string(static_cast<std::size_t>(filled), '#'),
+                 std::string(static_cast<std::size_t>(width - filled), '-'), 100.0 * fraction, line);
+    } else {
+      fmt::print(log_, "{}\n", line);
+    }
+    std::fflush(log_);
+  }
+  void finish() {
+    if (enabled_ && tty_) fmt::print(log_, "\n");
+  }
+
+ private:
+  std::FILE* log_;
+  bool enabled_, tty_;
+  long first_, last_;
+  Clock::time_point start_ = Clock::now(), shown_ = Clock::now();
+};
+
+Simulation start(const scene::Scene& scene, const RunOptions& options) {
+  if (!options.resume) return scene::build_simulation(scene);
+  io::Checkpoint cp = io::read_checkpoint(*options.resume);
+  if (cp.scene != scene.name) {
+    throw std::invalid_argument("checkpoint " + *options.resume + " was written by scene \"" + cp.scene +
+                                "\", not \"" + scene.name + "\"");
+  }
+  if (cp.dt != scene.integrator.dt) {
+    throw std::invalid_argument(fmt::format("checkpoint {} was written with dt = {}, the scene has dt = {}",
+                                            *options.resume, cp.dt, scene.integrator.dt));
+  }
+  const scene::Built built = scene::build_particles(scene);
+  IntegratorSettings integrator = scene.integrator;
+  if (scene.auto_heat_substeps) {
+    integrator.heat_substeps = scene::build_simulation(scene).stability().heat_substeps_for(integrator.dt);
+  }
+  return Simulation::resume(std::move(cp.state), built.box, scene.model, integrator, scene.neighbours, scene.path,
+                            scene.environment);
+}
+
+}  // namespace
+
+void apply_overrides(scene::Scene& scene, const RunOptions& o) {
+  if (o.steps) scene.steps = *o.steps;
+  if (o.duration) scene.steps = std::lround(*o.duration / scene.integrator.dt);
+  if (o.out_dir) scene.outputs.dir = *o.out_dir;
+  if (o.thermo_every) scene.outputs.thermo_every = *o.thermo_every;
+  if (o.frames_every) scene.outputs.frames_every = *o.frames_every;
+  if (o.checkpoint_every) scene.outputs.checkpoint_every = *o.checkpoint_every;
+  if (o.path) scene.path = *o.path;
+}
+
+void run_scene(const scene::Scene& scene, const RunOptions& options, std::FILE* log) {
+  Simulation sim = start(scene, options);
+  const double psi0 = options.resume ? sim.energies().thermal - sim.ledger().total() : sim.energies().thermal;
+  Outputs out(scene, sim, psi0, options.resume.has_value());
+  const StabilityEstimate est = sim.stability();
+  fmt::print(log, "molten: scene \"{}\" ({}), {} particles, {} path, dt = {} (limits: mechanics {:.4g}, heat {:.4g}, "
+                  "heat substeps {})\n",
+             scene.name, scene.file, sim.store().size(), to_string(sim.path()), scene.integrator.dt,
+             est.dt_mechanics, est.dt_heat, sim.integrator().heat_substeps);
+  if (scene.integrator.dt > est.dt_mechanics && scene.integrator.mechanics) {
+    fmt::print(log, "molten: warning: dt exceeds the mechanical stability estimate {:.4g}\n", est.dt_mechanics);
+  }
+  fmt::print(log, "molten: writing to {}/\n", out.dir().string());
+
+  const auto started = Clock::now();
+  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - started).count(); };
+  const long last = options.resume ? std::max(scene.steps, sim.step_count()) : scene.steps;
+  Progress progress(log, options.progress, sim.step_count(), last);
+  const auto every = [&](long k) { return k > 0 && sim.step_count() % k == 0; };
+  const scene::Outputs& o = scene.outputs;
+  if (!options.resume) {
+    if (o.thermo_every > 0) out.thermo(sim, 0.0);
+    if (o.frames_every > 0) out.frames(sim);
+  }
+  try {
+    while (sim.step_count() < last) {
+      sim.step();
+      if (every(o.thermo_every)) out.thermo(sim, wall());
+      if (every(o.frames_every)) out.frames(sim);
+      if (every(o.checkpoint_every)) out.checkpoint(sim);
+      progress.update(sim, out.frame(sim));
+    }
+  } catch (const NonFiniteError&) {
+    progress.finish();
+    throw;  // the last periodic checkpoint is the last good state; nothing non-finite is written
+  }
+  progress.update(sim, out.frame(sim), true);
+  progress.finish();
+  const fs::path final_checkpoint = out.checkpoint(sim);
+  fmt::print(log, "molten: done, {} steps in {:.3g} s; final checkpoint {}\n", sim.step_count(), wall(),
+             final_checkpoint.string());
+}
+
+}  // namespace molten

@@ -1,0 +1,5 @@
+target_sources(molten_core PRIVATE
+  diagnostics.cpp
+  scene_builder.cpp
+  scene_reader.cpp
+  toml_reader.cpp)

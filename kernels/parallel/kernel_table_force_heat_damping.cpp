@@ -1,0 +1,12 @@
+#include "kernels/parallel/kernel_table.hpp"
+#include "kernels/parallel/pair_kernel_impl.hpp"
+
+namespace molten::parallel {
+
+KernelFn find_force_heat_damping_kernel(KernelFeatures f) {
+  static constexpr auto table =
+      table_slice<true, true, true>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
+  return table[feature_index(f)];
+}
+
+}  // namespace molten::parallel
