@@ -39,7 +39,11 @@ Simulation::Simulation(Resuming, ParticleStore store, Box box, PairModel model, 
   }
   if (integrator_.heat_substeps < 1) throw std::invalid_argument("integrator: heat_substeps must be >= 1");
   const bool psi_zero = std::all_of(store_.psi.begin(), store_.psi.end(), [](double p) { return p == 0.0; });
-  const bool heat = integrator_.heat && kernel_.model().material.conductivity > 0.0;
+  // Heat flows by conduction or from sources; with neither, no heat code runs.
+  const bool sources = environment_.heat.dissipation > 0.0 || !environment_.heat.regions.empty() ||
+                       std::any_of(environment_.objects.begin(), environment_.objects.end(),
+                                   [](const CollisionObject& o) { return o.heat.has_value(); });
+  const bool heat = integrator_.heat && (kernel_.model().material.conductivity > 0.0 || sources);
   integrator_.heat = heat;
   if (!integrator_.mechanics && !heat) {
     throw std::invalid_argument("integrator: with mechanics and heat both off there is nothing to integrate");

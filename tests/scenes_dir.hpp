@@ -1,6 +1,7 @@
 #pragma once
 // Where the ready scenes live, found from this file's own path.
 
+#include <algorithm>
 #include <filesystem>
 #include <string>
 #include <vector>

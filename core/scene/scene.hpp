@@ -27,6 +27,7 @@ struct Body {
   Vec3 velocity = Vec3::Zero();
   double mass = 1.0;
   double psi = 0.0;  // from `psi`, or sigma m times `temperature`
+  std::optional<double> temperature;  // data bodies: psi = sigma m_i T per particle
   double jitter = 0.0;
   std::uint64_t seed = 1;
   std::string file;  // data: a LAMMPS data file (positions, velocities, masses), relative to the scene

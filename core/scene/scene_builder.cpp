@@ -19,11 +19,13 @@ LatticeSpec lattice_of(const Body& b) {
   return spec;
 }
 
-void add_body(ParticleStore& store, const Body& b, double r_o) {
+void add_body(ParticleStore& store, const Body& b, double r_o, double specific_heat) {
   if (b.shape == BodyShape::data) {
     const io::LammpsData data = io::read_lammps_data(b.file);
     for (std::size_t i = 0; i < data.store.size(); ++i) {
-      store.add({data.store.position(i), data.store.velocity(i), data.store.mass[i], b.psi, 0});
+      const double m = data.store.mass[i];
+      const double psi = b.temperature ? *b.temperature * specific_heat * m : b.psi;
+      store.add({data.store.position(i), data.store.velocity(i), m, psi, 0});
     }
     return;
   }
@@ -56,7 +58,7 @@ void add_body(ParticleStore& store, const Body& b, double r_o) {
 
 Built build_particles(const Scene& scene) {
   Built out;
-  for (const Body& b : scene.bodies) add_body(out.store, b, scene.model.material.r_o);
+  for (const Body& b : scene.bodies) add_body(out.store, b, scene.model.material.r_o, scene.model.material.specific_heat);
   if (scene.box) {
     out.box = *scene.box;
   } else {
@@ -79,7 +81,7 @@ std::size_t count_particles(const Scene& scene) {
   for (const Body& b : scene.bodies) {
     if (b.shape == BodyShape::sphere || b.shape == BodyShape::data) {
       ParticleStore probe;
-      add_body(probe, b, scene.model.material.r_o);
+      add_body(probe, b, scene.model.material.r_o, scene.model.material.specific_heat);
       total += probe.size();
     } else {
       LatticeSpec spec = lattice_of(b);

@@ -67,12 +67,16 @@ void read_body(TableReader t, Scene& s, std::size_t index) {
     b.origin = t.vec3("origin", Vec3::Zero());
     b.cells = t.int3("cells", {4, 4, b.shape == BodyShape::sheet ? 1 : 4}, 1, kMaxCells);
   }
-  b.velocity = t.vec3("velocity", Vec3::Zero());
-  b.mass = t.number("mass", 1.0, Range::positive());
+  // A data body's masses and velocities come from its file.
+  if (b.shape != BodyShape::data) {
+    b.velocity = t.vec3("velocity", Vec3::Zero());
+    b.mass = t.number("mass", 1.0, Range::positive());
+  }
   const std::optional<double> psi = t.optional_number("psi");
   const std::optional<double> temperature = t.optional_number("temperature");
   if (psi && temperature) t.error("temperature", "give psi or temperature, not both");
   b.psi = psi ? *psi : temperature ? *temperature * s.model.material.specific_heat * b.mass : 0.0;
+  if (b.shape == BodyShape::data) b.temperature = temperature;
   const double limit = s.model.material.h * s.model.material.e_o;
   if (b.psi >= limit) {
     t.error(psi ? "psi" : "temperature", "psi = " + std::to_string(b.psi) + " is at or above h e_o = " + std::to_string(limit),
@@ -331,6 +335,7 @@ void scale_scene(Scene& s, int factor) {
   if (factor < 1) throw std::invalid_argument("scale must be a whole number >= 1");
   const int cells = factor;
   const double f = static_cast<double>(cells);
+  const bool flat = s.model.dimension == 2;
   for (Body& b : s.bodies) {
     b.origin *= f;
     b.centre *= f;
@@ -348,7 +353,7 @@ void scale_scene(Scene& s, int factor) {
     r.centre *= f;
     r.radius *= f;
     r.half_extent *= f;
-    r.power *= f * f * f;
+    r.power *= flat ? f * f : f * f * f;  // as the particles in the region grow
   }
   if (s.box) s.box = Box(s.box->lo() * f, s.box->hi() * f, {s.box->periodic(0), s.box->periodic(1), s.box->periodic(2)});
   s.outputs.camera.position *= f;
