@@ -1,0 +1,60 @@
+#pragma once
+// What every benchmark file shares: the run options parsed by main.cpp, the
+// OpenMP thread-count guard, and the counter helpers.
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <string>
+#include <vector>
+
+namespace molten::perf {
+
+struct Options {
+  std::vector<int> sizes;             // FCC cells per side; 4 n^3 particles each
+  std::vector<int> threads;           // OpenMP thread counts for the parallel benchmarks
+  int max_threads = 1;                // omp_get_max_threads() at start-up
+  long steps = 200;                   // whole-step benchmark: steps timed per run (fixed, see bench_step.cpp)
+  bool step_2m = false;               // also the whole step at 2M (about 3 minutes)
+  bool per_benchmark_min_time = true; // false when --benchmark_min_time is given (it must win)
+  bool per_benchmark_repetitions = true;  // false when --benchmark_repetitions is given
+};
+
+// Registers each file's benchmarks (bench_neighbours.cpp, bench_kernels.cpp, bench_step.cpp).
+void register_neighbour_benchmarks(const Options& options);
+void register_kernel_benchmarks(const Options& options);
+void register_step_benchmarks(const Options& options);
+
+// "N:32000/omp:2": the size and thread parts of every benchmark name; the
+// summary script (perf/summarise_results.py) parses them.
+std::string size_tag(int cells);
+std::string thread_tag(int threads);
+
+// Real time (the OpenMP regions run on other threads), milliseconds, `min_time`
+// seconds (none if 0) unless --benchmark_min_time overrides it, kRepetitions repetitions
+// unless --benchmark_repetitions does (the console then shows only the aggregates).
+void configure(benchmark::internal::Benchmark* b, const Options& options, double min_time);
+inline constexpr int kRepetitions = 3;
+
+// Sets the OpenMP thread count for one benchmark run, restores it afterwards.
+class ScopedThreads {
+ public:
+  explicit ScopedThreads(int threads) : saved_(omp_get_max_threads()) { omp_set_num_threads(threads); }
+  ~ScopedThreads() { omp_set_num_threads(saved_); }
+  ScopedThreads(const ScopedThreads&) = delete;
+  ScopedThreads& operator=(const ScopedThreads&) = delete;
+
+ private:
+  int saved_;
+};
+
+// Counters whose value is per iteration and which are reported per second of real time.
+inline benchmark::Counter per_second(double per_iteration) {
+  return benchmark::Counter(per_iteration, benchmark::Counter::kIsIterationInvariantRate);
+}
+// Nanoseconds per item, `items` being done once per iteration.
+inline benchmark::Counter ns_per(double items) {
+  return benchmark::Counter(items * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace molten::perf

@@ -1,0 +1,106 @@
+// molten_bench: the Google Benchmark suite (docs/performance.md).
+//
+// Besides the --benchmark_* flags it takes:
+//   --molten_sizes=20,40,80     FCC cells per side (32k, 256k, 2M particles)
+//   --molten_threads=1,2        OpenMP thread counts (default: 1 and omp_get_max_threads())
+//   --molten_steps=200          steps per whole-step measurement
+//   --molten_step_2m            also the whole step at 2M (not run by default: minutes)
+// --benchmark_min_time and --benchmark_repetitions on the command line replace
+// the per-benchmark MinTime and Repetitions set here.
+
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "perf/bench_common.hpp"
+#include "perf/workload.hpp"
+
+namespace molten::perf {
+
+std::string size_tag(int cells) { return "N:" + std::to_string(4L * cells * cells * cells); }
+std::string thread_tag(int threads) { return "omp:" + std::to_string(threads); }
+
+void configure(benchmark::internal::Benchmark* b, const Options& options, double min_time) {
+  b->UseRealTime()->Unit(benchmark::kMillisecond);
+  if (options.per_benchmark_min_time && min_time > 0.0) b->MinTime(min_time);
+  if (options.per_benchmark_repetitions) b->Repetitions(kRepetitions)->DisplayAggregatesOnly(true);
+}
+
+namespace {
+
+std::vector<int> parse_list(std::string_view text) {
+  std::vector<int> values;
+  std::stringstream in{std::string(text)};
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) values.push_back(std::stoi(item));
+  }
+  return values;
+}
+
+bool starts_with(const char* arg, std::string_view prefix) { return std::string_view(arg).starts_with(prefix); }
+
+// Takes the --molten_* arguments out of argv; notes whether --benchmark_min_time is set.
+Options parse_options(int& argc, char** argv) {
+  Options o;
+  o.max_threads = omp_get_max_threads();
+  o.sizes = {kCells32k, kCells256k, kCells2M};
+  o.threads = {1};
+  if (o.max_threads > 1) o.threads.push_back(o.max_threads);
+  int out = 1;
+  for (int i = 1; i < argc; ++i) {
+    const char* a = argv[i];
+    if (starts_with(a, "--molten_sizes=")) {
+      o.sizes = parse_list(a + std::strlen("--molten_sizes="));
+    } else if (starts_with(a, "--molten_threads=")) {
+      o.threads = parse_list(a + std::strlen("--molten_threads="));
+    } else if (starts_with(a, "--molten_steps=")) {
+      o.steps = std::stol(a + std::strlen("--molten_steps="));
+    } else if (std::string_view(a) == "--molten_step_2m") {
+      o.step_2m = true;
+    } else {
+      if (starts_with(a, "--benchmark_min_time")) o.per_benchmark_min_time = false;
+      if (starts_with(a, "--benchmark_repetitions")) o.per_benchmark_repetitions = false;
+      argv[out++] = argv[i];
+    }
+  }
+  argc = out;
+  argv[argc] = nullptr;
+  return o;
+}
+
+}  // namespace
+}  // namespace molten::perf
+
+int main(int argc, char** argv) {
+  using namespace molten::perf;
+  const Options options = parse_options(argc, argv);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+
+  benchmark::AddCustomContext("omp_max_threads", std::to_string(options.max_threads));
+  std::string threads;
+  for (int t : options.threads) {
+    if (!threads.empty()) threads += ',';
+    threads += std::to_string(t);
+  }
+  benchmark::AddCustomContext("molten_threads", threads);
+  benchmark::AddCustomContext("molten_steps", std::to_string(options.steps));
+  const WorkloadParameters p;
+  benchmark::AddCustomContext("workload", "FCC r_o=1, lattice_box, default PairModel, skin " + std::to_string(p.skin) +
+                                              ", jitter " + std::to_string(p.jitter) + ", psi 0..3 sinusoidal");
+
+  register_neighbour_benchmarks(options);
+  register_kernel_benchmarks(options);
+  register_step_benchmarks(options);
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
