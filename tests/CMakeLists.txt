@@ -15,3 +15,7 @@ molten_add_test(test_io SOURCES test_io.cpp)
 molten_add_test(test_scenes SOURCES test_scenes.cpp)
 molten_add_test(test_checkpoint SOURCES test_checkpoint.cpp)
 molten_add_test(test_scene_reader SOURCES test_scene_reader.cpp)
+molten_add_test(test_objects SOURCES test_objects.cpp)
+
+# The program end to end.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:molten> ${PROJECT_SOURCE_DIR}/scenes)
