@@ -6,6 +6,7 @@ scenes=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 failures=0
+passes=0
 expect() {  # expect CODE DESCRIPTION COMMAND...
   local want=$1 what=$2
   shift 2
@@ -14,13 +15,13 @@ expect() {  # expect CODE DESCRIPTION COMMAND...
   if [ "$got" -ne "$want" ]; then
     echo "FAIL: $what: exit $got, expected $want"; cat "$work/out" "$work/err"; failures=$((failures + 1))
   else
-    echo "ok: $what"
+    echo "ok: $what"; passes=$((passes + 1))
   fi
 }
 check() {  # check DESCRIPTION TEST-EXPRESSION...
   local what=$1
   shift
-  if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; failures=$((failures + 1)); fi
+  if "$@"; then echo "ok: $what"; passes=$((passes + 1)); else echo "FAIL: $what"; failures=$((failures + 1)); fi
 }
 
 expect 0 "info on a ready scene" "$molten" info "$scenes/heat_bar.toml"
@@ -46,5 +47,5 @@ expect 2 "bad command-line value" "$molten" run "$scenes/heat_bar.toml" --thread
 printf 'not a checkpoint\n' >"$work/fake.ckpt"
 expect 3 "foreign checkpoint is refused" "$molten" run "$scenes/heat_bar.toml" --resume "$work/fake.ckpt" --quiet
 
-echo "$(( 15 - failures )) passed, $failures failed"
+echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
