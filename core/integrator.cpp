@@ -10,22 +10,11 @@ const char* to_string(Scheme s) {
   return s == Scheme::velocity_verlet ? "velocity_verlet" : "symplectic_euler";
 }
 
-void kick(ParticleStore& s, double dt, const BodyForces& body) {
-  const std::size_t n = s.size();
-  double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
-  const double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *m = s.mass.data();
-  const double gx = dt * body.gravity[0], gy = dt * body.gravity[1], gz = dt * body.gravity[2];
-  const double keep = 1.0 - dt * body.drag;
-#pragma omp parallel for simd schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double a = dt / m[i];
-    vx[i] = keep * vx[i] + a * fx[i] + gx;
-    vy[i] = keep * vy[i] + a * fy[i] + gy;
-    vz[i] = keep * vz[i] + a * fz[i] + gz;
-  }
-}
+namespace {
 
-void kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
+// v += dt_kick (F/m + g - drag v), then, with Drift, x += dt_drift v.
+template <bool Drift>
+void kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
   const std::size_t n = s.size();
   double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
@@ -38,10 +27,20 @@ void kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyFor
     vx[i] = keep * vx[i] + a * fx[i] + gx;
     vy[i] = keep * vy[i] + a * fy[i] + gy;
     vz[i] = keep * vz[i] + a * fz[i] + gz;
-    x[i] += dt_drift * vx[i];
-    y[i] += dt_drift * vy[i];
-    z[i] += dt_drift * vz[i];
+    if constexpr (Drift) {
+      x[i] += dt_drift * vx[i];
+      y[i] += dt_drift * vy[i];
+      z[i] += dt_drift * vz[i];
+    }
   }
+}
+
+}  // namespace
+
+void kick(ParticleStore& s, double dt, const BodyForces& body) { kick_impl<false>(s, dt, 0.0, body); }
+
+void kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
+  kick_impl<true>(s, dt_kick, dt_drift, body);
 }
 
 void heat_euler(ParticleStore& s, double dt) {
