@@ -513,10 +513,13 @@ TEST(SceneReader, DocumentedExampleParses) {
   EXPECT_TRUE(s.environment.objects.front().heat.has_value());
 }
 
-TEST(SceneReader, BuiltInSceneParses) {
+TEST(SceneReader, BuiltInSceneIsScenesBeamMelt) {
   const Scene s = read_scene_text(builtin_beam_melt(), "<built-in beam_melt>");
+  const Scene file = read_scene_file((molten::testing::scenes_dir() / "beam_melt.toml").string());
   EXPECT_EQ(s.name, "beam_melt");
-  EXPECT_EQ(s.steps, 24000);  // duration 240 at dt 0.01
+  EXPECT_EQ(s.steps, file.steps);
+  EXPECT_EQ(s.integrator.dt, file.integrator.dt);
+  EXPECT_EQ(s.bodies.size(), file.bodies.size());
   EXPECT_EQ(s.environment.objects.size(), 2u);
 }
 
