@@ -27,6 +27,7 @@ target_link_libraries(molten_core
 
 add_subdirectory(io)
 add_subdirectory(scene)
+add_subdirectory(analysis)
 add_subdirectory(render)
 
 add_executable(molten main.cpp)

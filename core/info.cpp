@@ -33,7 +33,8 @@ void print_scene_info(const scene::Scene& scene, std::FILE* out) {
              f.force ? "on" : "off", f.heat ? "on" : "off", f.thermoelastic ? "on" : "off", to_string(f.weight),
              f.exponents == Exponents::m2n4 ? "m=2,n=4 fast path" : "general",
              f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off");
-  fmt::print(out, "heat scaling {}\n", to_string(scene.model.heat_scaling));
+  fmt::print(out, "heat scaling {}; validity policy {}\n", to_string(scene.model.heat_scaling),
+             to_string(f.validity));
   fmt::print(out, "objects      {}; region sources {}; dissipation {}\n", scene.environment.objects.size(),
              scene.environment.heat.regions.size(), scene.environment.heat.dissipation);
 }

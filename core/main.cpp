@@ -2,7 +2,8 @@
 //
 // Exit codes: 0 success; 1 `validate` found deviations beyond its tolerance;
 // 2 bad command line or invalid scene; 3 a run failed (input/output, a
-// damaged checkpoint, ...); 4 the run produced a non-finite value.
+// damaged checkpoint, ...); 4 the run produced a non-finite value or, under
+// the `error` validity policy, psi at or above h e_o.
 
 #include <omp.h>
 
@@ -100,6 +101,9 @@ int main(int argc, char** argv) {
   } catch (const molten::scene::SceneError& e) {
     std::fprintf(stderr, "%s\nmolten: the scene is invalid; nothing was run or written\n", e.what());
     return kExitUsage;
+  } catch (const molten::ValidityError& e) {
+    std::fprintf(stderr, "molten: %s\n", e.what());
+    return kExitNonFinite;
   } catch (const molten::NonFiniteError& e) {
     std::fprintf(stderr, "molten: %s\nmolten: stopped; the last periodic checkpoint holds the last good state\n",
                  e.what());

@@ -15,10 +15,19 @@ NonFiniteError::NonFiniteError(long step_, const NonFinite& what)
       step(step_),
       where(what) {}
 
+ValidityError::ValidityError(long step_, ParticleId id_, double psi, double limit)
+    : std::runtime_error("particle id " + std::to_string(id_) + " reached psi = " + std::to_string(psi) +
+                         " at step " + std::to_string(step_) + ", at or above h e_o = " + std::to_string(limit) +
+                         ", where the potential inverts (eq. 6.13); choose validity = \"clamp\" or \"gas\" "
+                         "to heat through it, or heat less"),
+      step(step_),
+      id(id_) {}
+
 Simulation::Simulation(ParticleStore store, Box box, PairModel model, IntegratorSettings integrator,
                        NeighbourSettings neighbours, Path path, Environment environment)
     : Simulation(Resuming{}, std::move(store), box, std::move(model), integrator, neighbours, path,
                  std::move(environment)) {
+  check_validity(0);
   list_.build(store_, box_);
   evaluate(features_);
   check_finite();
@@ -119,6 +128,7 @@ void Simulation::step() {
       heat_euler(store_, h);
       ledger_.book(source_power_, h);
     }
+    check_validity(step_ + 1);
   }
   ++step_;
   time_ += dt;
@@ -129,6 +139,20 @@ void Simulation::step() {
 
 void Simulation::run(long steps) {
   for (long s = 0; s < steps; ++s) step();
+}
+
+void Simulation::check_validity(long step) const {
+  // Only a force on the particles depends on the depth e_ij.
+  const Material& m = model().material;
+  if (m.validity != Validity::error || !features_.force || !features_.thermoelastic) return;
+  const double limit = m.h * m.e_o;
+  std::size_t first = store_.size();
+  const double* psi = store_.psi.data();
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    if (psi[i] >= limit && i < first) first = i;
+  }
+  if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], limit);
 }
 
 void Simulation::check_finite() const {

@@ -74,6 +74,14 @@ class NonFiniteError : public std::runtime_error {
   NonFinite where;
 };
 
+// A particle reached psi >= h e_o under the `error` validity policy.
+class ValidityError : public std::runtime_error {
+ public:
+  ValidityError(long step, ParticleId id, double psi, double limit);
+  long step;
+  ParticleId id;
+};
+
 class Simulation {
  public:
   Simulation(ParticleStore store, Box box, PairModel model, IntegratorSettings integrator = {},
@@ -110,6 +118,7 @@ class Simulation {
              NeighbourSettings neighbours, Path path, Environment environment);
   void evaluate(KernelFeatures features);  // runs the path's kernel at the current state
   void check_finite() const;
+  void check_validity(long step) const;  // the `error` policy's psi < h e_o
 
   ParticleStore store_;
   Box box_;

@@ -7,14 +7,25 @@ target_sources(molten_core PRIVATE
   reference/brute_force_neighbours.cpp
   reference/pair_kernel.cpp)
 
-# The parallel kernels' dispatch table in slices by (force, heat, damping).
-foreach(slice IN ITEMS "force_heat;true;true;false" "force_heat_damping;true;true;true"
-                       "force;true;false;false" "force_damping;true;false;true" "heat;false;true;false")
-  list(GET slice 0 SLICE)
-  list(GET slice 1 FORCE)
-  list(GET slice 2 HEAT)
-  list(GET slice 3 DAMPING)
+# The parallel kernels' dispatch table in slices by (force, heat, damping,
+# validity), one translation unit each so they compile in parallel. Each slice
+# is five fields: name, force, heat, damping, validity.
+set(slices heat false true false error)
+foreach(v IN ITEMS error clamp gas)
+  list(APPEND slices force_heat_${v} true true false ${v}  force_heat_damping_${v} true true true ${v}
+                     force_${v} true false false ${v}      force_damping_${v} true false true ${v})
+endforeach()
+list(LENGTH slices count)
+set(index 0)
+while(index LESS count)
+  list(SUBLIST slices ${index} 5 row)
+  list(GET row 0 SLICE)
+  list(GET row 1 FORCE)
+  list(GET row 2 HEAT)
+  list(GET row 3 DAMPING)
+  list(GET row 4 VALIDITY)
   configure_file(parallel/kernel_table_slice.cpp.in
                  ${CMAKE_CURRENT_BINARY_DIR}/parallel/kernel_table_${SLICE}.cpp @ONLY)
   target_sources(molten_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/parallel/kernel_table_${SLICE}.cpp)
-endforeach()
+  math(EXPR index "${index} + 5")
+endwhile()

@@ -17,6 +17,7 @@ KernelFeatures select_features(const PairModel& model, KernelRequest request, bo
   f.exponents = p.m == 2 && p.n == 4 ? Exponents::m2n4 : Exponents::general;
   f.norm = model.heat_scaling == HeatScaling::symmetric ? HeatNorm::symmetric : HeatNorm::per_particle;
   f.damping = model.pair_damping > 0.0;
+  f.validity = p.validity;
   return canonical(f);
 }
 

@@ -21,6 +21,7 @@ struct KernelFeatures {
   Exponents exponents = Exponents::m2n4;
   HeatNorm norm = HeatNorm::per_particle;
   bool damping = false;       // pair damping along bonds (reads velocities)
+  Validity validity = Validity::error;  // the e_ij <= 0 branch (only with thermoelastic)
 
   constexpr bool operator==(const KernelFeatures&) const = default;
 };
@@ -36,21 +37,23 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
     f.damping = false;
   }
   if (!f.heat) f.norm = HeatNorm::per_particle;
-  if (f.heat) f.thermoelastic = true;
+  if (f.heat && f.force) f.thermoelastic = true;
+  if (!f.thermoelastic) f.validity = Validity::error;
   return f;
 }
 
 constexpr bool instantiable(KernelFeatures f) { return (f.force || f.heat) && canonical(f) == f; }
 
 // Dense index over all combinations, for the dispatch table.
-inline constexpr std::uint32_t kFeatureCombinations = 256;
+inline constexpr std::uint32_t kFeatureCombinations = 768;
 
 constexpr std::uint32_t feature_index(KernelFeatures f) {
   return static_cast<std::uint32_t>(f.force) | static_cast<std::uint32_t>(f.heat) << 1 |
          static_cast<std::uint32_t>(f.energy) << 2 | static_cast<std::uint32_t>(f.thermoelastic) << 3 |
          static_cast<std::uint32_t>(f.weight == WeightKind::none) << 4 |
          static_cast<std::uint32_t>(f.exponents == Exponents::general) << 5 |
-         static_cast<std::uint32_t>(f.norm == HeatNorm::symmetric) << 6 | static_cast<std::uint32_t>(f.damping) << 7;
+         static_cast<std::uint32_t>(f.norm == HeatNorm::symmetric) << 6 | static_cast<std::uint32_t>(f.damping) << 7 |
+         static_cast<std::uint32_t>(f.validity) << 8;
 }
 
 constexpr KernelFeatures features_from_index(std::uint32_t i) {
@@ -63,9 +66,11 @@ constexpr KernelFeatures features_from_index(std::uint32_t i) {
   f.exponents = (i & 32u) != 0 ? Exponents::general : Exponents::m2n4;
   f.norm = (i & 64u) != 0 ? HeatNorm::symmetric : HeatNorm::per_particle;
   f.damping = (i & 128u) != 0;
+  f.validity = static_cast<Validity>((i >> 8) & 3u);
   return f;
 }
 
 static_assert(feature_index(features_from_index(177)) == 177);
+static_assert(feature_index(features_from_index(689)) == 689);
 
 }  // namespace molten

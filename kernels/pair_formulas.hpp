@@ -123,6 +123,38 @@ inline PairTerms pair_terms(double r2, double e, const Constants& c) {
   }
 }
 
+// The gas branch's purely repulsive pair of depth e_gas >= 0: the m-n shape
+// shifted up by one and cut at its minimum, w(r) e_gas (phi + 1) for r < r_o and
+// 0 beyond. It is continuous with its slope at r_o, never attracts (phi' < 0
+// and w' <= 0 there) and vanishes as e_gas -> 0, so the switch at e_ij = 0 is
+// continuous.
+template <Exponents E, WeightKind W>
+inline PairTerms repulsive_terms(double r2, double e_gas, const Constants& c) {
+  const double r = std::sqrt(r2);
+  const double inv_r = 1.0 / r;
+  const Shape s = mn_shape<E>(r2, inv_r, c);
+  WeightValue wv{1.0, 0.0};
+  if constexpr (W == WeightKind::cubic) wv = cubic_weight(r, c);
+  const double inside = r2 < c.r_o2 ? e_gas : 0.0;
+  const double lifted = s.phi + 1.0;
+  return {inside * wv.w * lifted, inside * (wv.dw_dr * inv_r * lifted + wv.w * s.dphi_over_r)};
+}
+
+// The thermoelastic pair under a validity policy (pair_model.hpp, Validity).
+// With `error` the caller guarantees e_ij > 0 (Simulation checks psi < h e_o).
+template <Exponents E, WeightKind W, Validity V>
+inline PairTerms thermoelastic_terms(double r2, double e, const Constants& c) {
+  if constexpr (V == Validity::error) {
+    return pair_terms<E, W>(r2, e, c);
+  } else if constexpr (V == Validity::clamp) {
+    return pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, c);
+  } else {
+    const PairTerms bound = pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, c);
+    const PairTerms gas = repulsive_terms<E, W>(r2, e < 0.0 ? -e : 0.0, c);
+    return {bound.energy + gas.energy, bound.force_over_r + gas.force_over_r};
+  }
+}
+
 // Pair damping: a dashpot along the bond, scaled by the weight, so the force on
 // i is damping_over_r2 * d with damping_over_r2 = gamma w(r) ((v_j - v_i) . d) / r^2.
 // It opposes relative motion along the bond only, and conserves momentum.

@@ -31,6 +31,15 @@ void PairModel::validate() const {
 
 const char* to_string(WeightKind w) { return w == WeightKind::cubic ? "cubic" : "none"; }
 
+const char* to_string(Validity v) {
+  switch (v) {
+    case Validity::error: return "error";
+    case Validity::clamp: return "clamp";
+    case Validity::gas: return "gas";
+  }
+  return "?";
+}
+
 const char* to_string(HeatScaling s) {
   switch (s) {
     case HeatScaling::seed: return "seed";

@@ -17,6 +17,13 @@ enum class WeightKind { cubic, none };
 //   symmetric  2/(n_i + n_j) k (theta_j - theta_i) / (r^2 / 4)  conserves sum psi exactly
 enum class HeatScaling { seed, dimension, symmetric };
 
+// What happens where e_ij <= 0, i.e. psi at or above h e_o, where the seed's
+// potential inverts (footnote to 6.7): `error` stops the run naming the
+// particle; `clamp` holds e_ij at 0 (the pair stops interacting); `gas` keeps
+// the bound part at e_ij = 0 and adds a purely repulsive term of depth |e_ij|,
+// the m-n shape shifted up by one and cut at its minimum r_o, as the seed suggests.
+enum class Validity { error, clamp, gas };
+
 struct Material {
   double e_o = 1.0;   // dissociation energy at zero thermal energy
   double r_o = 1.0;   // equilibrium separation
@@ -29,6 +36,7 @@ struct Material {
   double r_c = 1.7320508075688772;    // sharp cutoff for WeightKind::none
   double specific_heat = 1.0;         // sigma, eq. 6.5
   double conductivity = 1.0;          // k, eq. 6.7
+  Validity validity = Validity::error;
 };
 
 struct PairModel {
@@ -54,5 +62,6 @@ inline constexpr double kMembershipTolerance = 2e-9;
 
 const char* to_string(WeightKind w);
 const char* to_string(HeatScaling s);
+const char* to_string(Validity v);
 
 }  // namespace molten

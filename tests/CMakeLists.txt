@@ -19,3 +19,5 @@ molten_add_test(test_objects SOURCES test_objects.cpp)
 
 # The program end to end.
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:molten> ${PROJECT_SOURCE_DIR}/scenes)
+molten_add_test(test_analysis SOURCES test_analysis.cpp)
+molten_add_test(test_validity SOURCES test_validity.cpp)

@@ -107,6 +107,16 @@ TEST(ParallelVsReference, ForcesSumToZeroInPeriodicBox) {
   }
 }
 
+TEST(ParallelVsReference, PastTheValidityLimit) {
+  // psi up to 16 > h e_o = 12: the clamp and gas branches of eq. 6.13's inversion.
+  const System s = testing::fcc_system(8, true, 8.0, 0.08);
+  for (Validity v : {Validity::clamp, Validity::gas}) {
+    PairModel model;
+    model.material.validity = v;
+    compare_one_evaluation(s, {to_string(v), model});
+  }
+}
+
 TEST(ParallelVsReference, PerParticleSpecificHeat) {
   System s = testing::fcc_system(6, true, 1.5, 0.08);
   ParticleStore store(OptionalColumns{true, false});

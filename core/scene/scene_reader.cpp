@@ -31,6 +31,8 @@ void read_material(TableReader t, Scene& s) {
   m.r_c = t.number("r_c", m.r_b, Range::positive());
   m.specific_heat = t.number("specific_heat", 1.0, Range::positive());
   m.conductivity = t.number("conductivity", 1.0, Range::non_negative());
+  const std::string validity = t.choice("validity", "error", {"error", "clamp", "gas"});
+  m.validity = validity == "error" ? Validity::error : validity == "clamp" ? Validity::clamp : Validity::gas;
   const std::string scaling = t.choice("heat_scaling", "seed", {"seed", "dimension", "symmetric"});
   s.model.heat_scaling = scaling == "seed"        ? HeatScaling::seed
                          : scaling == "dimension" ? HeatScaling::dimension
@@ -78,9 +80,9 @@ void read_body(TableReader t, Scene& s, std::size_t index) {
   b.psi = psi ? *psi : temperature ? *temperature * s.model.material.specific_heat * b.mass : 0.0;
   if (b.shape == BodyShape::data) b.temperature = temperature;
   const double limit = s.model.material.h * s.model.material.e_o;
-  if (b.psi >= limit) {
+  if (b.psi >= limit && s.model.material.validity == Validity::error) {
     t.error(psi ? "psi" : "temperature", "psi = " + std::to_string(b.psi) + " is at or above h e_o = " + std::to_string(limit),
-            "the model holds for psi < h e_o (eq. 6.13): lower it, or raise e_o or h");
+            "the model holds for psi < h e_o (eq. 6.13): lower it, raise e_o or h, or set the material's validity to \"clamp\" or \"gas\"");
   }
   b.jitter = t.number("jitter", 0.0, Range::non_negative());
   b.seed = static_cast<std::uint64_t>(t.integer("seed", static_cast<long>(index) + 1, 0, 1L << 62));

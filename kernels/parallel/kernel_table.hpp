@@ -11,10 +11,11 @@ using KernelFn = KernelResult (*)(const pair::Constants&, const Box&, const Neig
 // The kernel for a canonical feature set, or nullptr when none is instantiated.
 KernelFn find_kernel(KernelFeatures f);
 
-KernelFn find_force_heat_kernel(KernelFeatures f);
-KernelFn find_force_heat_damping_kernel(KernelFeatures f);
-KernelFn find_force_kernel(KernelFeatures f);
-KernelFn find_force_damping_kernel(KernelFeatures f);
-KernelFn find_heat_kernel(KernelFeatures f);
+// One slice of the table: the kernels with these force, heat, damping and
+// validity values (nullptr elsewhere). Defined in pair_kernel_impl.hpp and
+// explicitly instantiated once per slice in a generated translation unit
+// (kernels/CMakeLists.txt).
+template <bool Force, bool Heat, bool Damping, Validity V>
+KernelFn find_in_slice(KernelFeatures f);
 
 }  // namespace molten::parallel

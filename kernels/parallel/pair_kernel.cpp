@@ -1,4 +1,6 @@
-#include "kernels/parallel/pair_kernel_impl.hpp"
+#include "kernels/parallel/pair_kernel.hpp"
+
+#include <cmath>
 
 namespace molten::parallel {
 
@@ -33,11 +35,24 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
 
 namespace molten::parallel {
 
-KernelFn find_kernel(KernelFeatures f) {
-  if (f.force && f.heat) return f.damping ? find_force_heat_damping_kernel(f) : find_force_heat_kernel(f);
-  if (f.force) return f.damping ? find_force_damping_kernel(f) : find_force_kernel(f);
-  if (f.heat) return find_heat_kernel(f);
+namespace {
+
+template <bool Force, bool Heat, bool Damping>
+KernelFn by_validity(KernelFeatures f) {
+  switch (f.validity) {
+    case Validity::error: return find_in_slice<Force, Heat, Damping, Validity::error>(f);
+    case Validity::clamp: return find_in_slice<Force, Heat, Damping, Validity::clamp>(f);
+    case Validity::gas: return find_in_slice<Force, Heat, Damping, Validity::gas>(f);
+  }
   return nullptr;
+}
+
+}  // namespace
+
+KernelFn find_kernel(KernelFeatures f) {
+  if (!f.force) return f.heat ? find_in_slice<false, true, false, Validity::error>(f) : nullptr;
+  if (f.heat) return f.damping ? by_validity<true, true, true>(f) : by_validity<true, true, false>(f);
+  return f.damping ? by_validity<true, false, true>(f) : by_validity<true, false, false>(f);
 }
 
 }  // namespace molten::parallel

@@ -58,7 +58,7 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
         members += inside ? 1.0 : 0.0;
         if constexpr (F.force) {
           const double e = F.thermoelastic ? pair::depth(psi_i, psi[j], c) : c.e_o;
-          const pair::PairTerms t = pair::pair_terms<F.exponents, F.weight>(r2, e, c);
+          const pair::PairTerms t = pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, c);
           double f_over_r = t.force_over_r;
           if constexpr (F.damping) {
             const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
@@ -103,20 +103,27 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
 
 namespace molten::parallel {
 
-template <bool Force, bool Heat, bool Damping, std::uint32_t I>
+template <bool Force, bool Heat, bool Damping, Validity V, std::uint32_t I>
 constexpr KernelFn table_entry() {
   constexpr KernelFeatures f = features_from_index(I);
-  if constexpr (f.force == Force && f.heat == Heat && f.damping == Damping && instantiable(f)) {
+  if constexpr (f.force == Force && f.heat == Heat && f.damping == Damping && f.validity == V && instantiable(f)) {
     return &pair_kernel<f>;
   } else {
     return nullptr;
   }
 }
 
-// The slice of the dispatch table whose kernels have these force, heat and damping bits.
-template <bool Force, bool Heat, bool Damping, std::uint32_t... I>
+// The slice of the dispatch table whose kernels have these force, heat, damping and validity values.
+template <bool Force, bool Heat, bool Damping, Validity V, std::uint32_t... I>
 constexpr std::array<KernelFn, sizeof...(I)> table_slice(std::integer_sequence<std::uint32_t, I...>) {
-  return {table_entry<Force, Heat, Damping, I>()...};
+  return {table_entry<Force, Heat, Damping, V, I>()...};
+}
+
+template <bool Force, bool Heat, bool Damping, Validity V>
+KernelFn find_in_slice(KernelFeatures f) {
+  static constexpr auto table =
+      table_slice<Force, Heat, Damping, V>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
+  return table[feature_index(f)];
 }
 
 }  // namespace molten::parallel

@@ -10,9 +10,19 @@ double temperature_of(const ParticleStore& s, const PairModel& model, std::size_
   return pair::temperature(s.psi[i], sigma, s.mass[i]);
 }
 
+template <WeightKind W>
+pair::PairTerms terms_for(Validity v, double r2, double e, const pair::Constants& c) {
+  switch (v) {
+    case Validity::error: return pair::thermoelastic_terms<Exponents::general, W, Validity::error>(r2, e, c);
+    case Validity::clamp: return pair::thermoelastic_terms<Exponents::general, W, Validity::clamp>(r2, e, c);
+    case Validity::gas: return pair::thermoelastic_terms<Exponents::general, W, Validity::gas>(r2, e, c);
+  }
+  return {0.0, 0.0};
+}
+
 pair::PairTerms terms(const PairModel& model, double r2, double e, const pair::Constants& c) {
-  if (model.material.weight == WeightKind::cubic) return pair::pair_terms<Exponents::general, WeightKind::cubic>(r2, e, c);
-  return pair::pair_terms<Exponents::general, WeightKind::none>(r2, e, c);
+  if (model.material.weight == WeightKind::cubic) return terms_for<WeightKind::cubic>(model.material.validity, r2, e, c);
+  return terms_for<WeightKind::none>(model.material.validity, r2, e, c);
 }
 
 double damping(const PairModel& model, double r2, double dv_dot_d, const pair::Constants& c) {
