@@ -46,7 +46,8 @@ double mode_error(const Grid& grid, std::array<int, 3> m) {
   double q2 = 0.0;
   for (int k = 0; k < grid.dimension; ++k) q2 += std::pow(kTau * m[k] / grid.lengths[k], 2);
   const double amplitude = a * std::exp(-diffusivity * q2 * t);
-  EXPECT_GT(amplitude, 0.01);  // the test must see a real decay, not a vanished mode
+  EXPECT_GT(amplitude, 0.1 * a);  // a real decay, neither vanished ...
+  EXPECT_LT(amplitude, 0.9 * a);  // ... nor negligible
   double worst = 0.0;
   for (int i = 0; i < grid.n[0]; ++i) {
     for (int j = 0; j < grid.n[1]; ++j) {
@@ -83,7 +84,7 @@ double round_trip_error(const Lattice& l, int n) {
   return error;
 }
 
-TEST(Grid, SampleAndInterpolateRoundTrip) {
+TEST(GridTransfer, SampleAndInterpolateRoundTrip) {
   // Grids coarser than the FCC sites (24 cells, 48 sites a side), so every node
   // receives a deposit, and not aligned with them.
   const Lattice l = lattice(LatticeKind::fcc, {24, 24, 24}, Vec3(0.3, -0.2, 0.1));
@@ -179,7 +180,7 @@ TEST(BondFraction, OneAtStartFallsWhenScrambled) {
   for (std::size_t i = 0; i < moved.size(); ++i) moved.x[i] = l.box.wrap(moved.x[i] + 2.9, 0);
   for (double f : bond_fraction(l.store, moved, l.box, radius)) ASSERT_EQ(f, 1.0);
 
-  // Scramble half the particles: the others keep some bonds, the scrambled lose nearly all.
+  // Scramble every other particle: the rest keep their bonds among themselves.
   Random rng(9);
   for (std::size_t i = 0; i < moved.size(); i += 2) {
     moved.x[i] = rng.uniform(0.0, l.box.hi()[0]);
@@ -187,11 +188,13 @@ TEST(BondFraction, OneAtStartFallsWhenScrambled) {
     moved.z[i] = rng.uniform(0.0, l.box.hi()[2]);
   }
   const std::vector<double> f = bond_fraction(bonds, moved, l.box, radius);
-  double mean = 0.0;
-  for (double v : f) mean += v;
-  mean /= static_cast<double>(f.size());
-  EXPECT_LT(mean, 0.5);
-  EXPECT_GT(mean, 0.1);
+  double scrambled = 0.0, kept = 0.0;
+  for (std::size_t i = 0; i < moved.size(); ++i) (i % 2 == 0 ? scrambled : kept) += f[i];
+  scrambled /= static_cast<double>(moved.size() / 2);
+  kept /= static_cast<double>(moved.size() / 2);
+  EXPECT_LT(scrambled, 0.1);  // measured 0.04: a bond survives only by chance
+  EXPECT_GT(kept, 0.25);      // measured 0.36: the bonds within the unscrambled half
+  EXPECT_LT(kept, 0.75);
 }
 
 // The particle model against the spectral continuum at one resolution (the
@@ -204,7 +207,6 @@ ContinuumError continuum_case(int dimension, HeatScaling scaling) {
   c.material.conductivity = 2.0;
   c.material.specific_heat = 1.5;
   c.mass = 1.25;
-  c.theta0 = [dimension](const Vec3& s) { return low_modes(s, dimension); };
   const double lx = dimension == 3 ? 8.0 * std::sqrt(2.0) : 14.0;
   c.time = 0.6 * lx * lx / (kTau * kTau);  // D q^2 t = 0.64 for the fundamental, D = k / (sigma m)
   return compare_with_continuum(c);

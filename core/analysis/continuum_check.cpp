@@ -31,16 +31,18 @@ ContinuumError compare_with_continuum(const ContinuumCase& c) {
   ParticleStore store;
   add_lattice(store, spec);
   const Box box = lattice_box(spec);
-  // Sites sit at multiples of half the cell edges, so 2 p nodes per cell edge hold them all.
+  // Sites sit at multiples of half the cell edges, so 2 nodes per cell edge hold them all.
   std::array<int, 3> nodes{};
-  for (int a = 0; a < 3; ++a) nodes[a] = 2 * c.grid_refinement * c.cells[a];
+  for (int a = 0; a < 3; ++a) nodes[a] = 2 * c.cells[a];
   const Grid grid = Grid::over(box, nodes, c.dimension);
 
+  const PeriodicField theta0 = c.theta0 ? c.theta0 : [d = c.dimension](const Vec3& s) { return low_modes(s, d); };
   const double sigma = c.material.specific_heat;
   const Vec3 L = box.lengths();
-  auto fractional = [&](const Vec3& x) { return Vec3((x - box.lo()).cwiseQuotient(L)); };
   for (std::size_t i = 0; i < store.size(); ++i) {
-    store.psi[i] = sigma * store.mass[i] * c.theta0(fractional(store.position(i)));
+    Vec3 s = (store.position(i) - box.lo()).cwiseQuotient(L);
+    if (c.dimension == 2) s[2] = 0.0;  // as at the grid's nodes
+    store.psi[i] = sigma * store.mass[i] * theta0(s);
   }
 
   PairModel model;
@@ -60,7 +62,7 @@ ContinuumError compare_with_continuum(const ContinuumCase& c) {
     ErrorNorms norms;
     norms.diffusivity = factor * c.material.conductivity / (sigma * c.mass);
     SpectralHeat reference(grid, norms.diffusivity);
-    reference.set(c.theta0);
+    reference.set(theta0);
     reference.advance(sim.time());
     const std::vector<double> expected = interpolate_to_particles(grid, reference.field(), now);
     double sum2 = 0.0;

@@ -30,10 +30,7 @@ struct ContinuumCase {
   double mass = 1.0;
   double dt = 0.02;                   // must be below the heat stability limit
   double time = 1.0;                  // compared at the whole step nearest this time
-  PeriodicField theta0 = [](const Vec3& s) { return low_modes(s, 3); };
-  // Grid nodes per lattice site spacing along each axis: the grid contains every
-  // site, so interpolating the spectral solution at the sites is exact.
-  int grid_refinement = 1;
+  PeriodicField theta0;               // the initial field; empty: low_modes(s, dimension)
 };
 
 // Over the particles, of theta_particle - theta_continuum.
@@ -52,7 +49,8 @@ struct ContinuumError {
 };
 
 // Runs the case: a Simulation with mechanics off (particles stay on the lattice)
-// and SpectralHeat solutions on the lattice's box. Throws std::invalid_argument
+// and SpectralHeat solutions on the lattice's box, on a grid of 2 nodes per cell
+// edge that holds every site, so reading it at the particles is exact. Throws std::invalid_argument
 // when dt exceeds the heat stability limit.
 ContinuumError compare_with_continuum(const ContinuumCase& c);
 

@@ -50,10 +50,10 @@ struct CicStencil {
 CicStencil cic_stencil(const Grid& grid, const Vec3& p);
 
 // Deposits one value per particle with cloud-in-cell weights and divides each
-// node by the weight it received: a local weighted mean, O(h) accurate where the
-// particles are irregular around a node. Every node must receive a deposit (the
-// grid no finer than the particles); throws std::invalid_argument naming the
-// first node that did not.
+// node by the weight it received: a local weighted mean, second order in the node
+// spacing over a lattice, first order where the particles are irregular around a
+// node. Every node must receive a deposit (the grid no finer than the particles);
+// throws std::invalid_argument naming the first node that did not.
 std::vector<double> sample_to_grid(const Grid& grid, const ParticleStore& store, std::span<const double> values);
 
 // The field's multilinear interpolant at each particle's position: exact at the
