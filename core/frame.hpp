@@ -1,6 +1,8 @@
 #pragma once
 // What an output writer sees of a simulation at one instant.
 
+#include <span>
+
 #include "box.hpp"
 #include "particle_store.hpp"
 
@@ -12,6 +14,9 @@ struct FrameView {
   long step = 0;
   double time = 0.0;
   double specific_heat = 1.0;  // the material's sigma; the store's column wins when present
+  // Optional, in store order: the fraction of its initial bonds each particle
+  // still has (analysis/bonds.hpp); writers add it as a column when present.
+  std::span<const double> bond_fraction = {};
 
   // theta_i = psi_i / (sigma_i m_i), eq. 6.5.
   [[nodiscard]] double temperature(std::size_t i) const {

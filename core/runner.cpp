@@ -7,8 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <memory>
 
+#include "analysis/bonds.hpp"
+#include "analysis/structure_factor.hpp"
 #include "frame.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_table.hpp"
@@ -43,8 +46,11 @@ Temperatures temperatures(const FrameView& f) {
 
 // The thermo table's columns (docs/scene-format.md, "Outputs").
 const std::vector<std::string> kThermoColumns = {
-    "step",      "time",     "kinetic", "potential", "total",       "sum_psi", "heat_in", "heat_out",
-    "imbalance", "T_mean",   "T_max",   "n_mean",    "n_min",       "n_max",   "wall_s"};
+    "step",   "time",  "kinetic", "potential", "total", "sum_psi", "heat_in",       "heat_out",   "imbalance",
+    "T_mean", "T_max", "n_mean",  "n_min",     "n_max", "wall_s",  "crystallinity", "bonds_mean"};
+
+// Bonds of the run's start (or of the resumed state) for the local order.
+constexpr double kBondRadius = 1.2;  // in r_o: the first shell and its thermal spread
 
 class Outputs {
  public:
@@ -58,6 +64,10 @@ class Outputs {
           resumed ? fmt::format("thermo-from-{:09d}.csv", sim.step_count()) : std::string("thermo.csv");
       thermo_ = std::make_unique<io::CsvTable>(dir_ / name, kThermoColumns);
     }
+    const double r_o = scene.model.material.r_o;
+    bonds_ = analysis::bonds_within(sim.store(), sim.box(), kBondRadius * r_o);
+    const scene::Body& first = scene.bodies.front();
+    lattice_ = first.shape == scene::BodyShape::data ? std::nullopt : std::optional<LatticeKind>(first.lattice);
     settings_.width = scene.outputs.camera.width;
     settings_.height = scene.outputs.camera.height;
     settings_.t_min = scene.outputs.camera.t_min;
@@ -72,7 +82,11 @@ class Outputs {
   }
 
   FrameView frame(const Simulation& sim) const {
-    return FrameView{sim.store(), sim.box(), sim.step_count(), sim.time(), scene_.model.material.specific_heat};
+    return FrameView{sim.store(), sim.box(), sim.step_count(), sim.time(), scene_.model.material.specific_heat, {}};
+  }
+
+  std::vector<double> bond_fraction(const Simulation& sim) const {
+    return analysis::bond_fraction(bonds_, sim.store(), sim.box(), kBondRadius * scene_.model.material.r_o);
   }
 
   void thermo(Simulation& sim, double wall) {
@@ -89,13 +103,23 @@ class Outputs {
     }
     const HeatLedger& ledger = sim.ledger();
     const double imbalance = e.thermal - psi0_ - ledger.total();
+    // Crystallinity of the first body's lattice (NaN for a data body): it reads
+    // low once the body rotates, while the bond fraction does not.
+    const double crystal = lattice_ ? analysis::crystallinity(s, *lattice_, scene_.model.material.r_o)
+                                    : std::numeric_limits<double>::quiet_NaN();
+    const std::vector<double> bonds = bond_fraction(sim);
+    double bonds_sum = 0.0;
+    for (double b : bonds) bonds_sum += b;
+    const double count = s.empty() ? 1.0 : static_cast<double>(s.size());
     thermo_->append({static_cast<double>(sim.step_count()), sim.time(), e.kinetic, e.potential, e.mechanical(),
-                     e.thermal, ledger.entered(), ledger.left(), imbalance, t.mean, t.max,
-                     s.empty() ? 0.0 : n_sum / static_cast<double>(s.size()), n_min, n_max, wall});
+                     e.thermal, ledger.entered(), ledger.left(), imbalance, t.mean, t.max, n_sum / count, n_min,
+                     n_max, wall, crystal, bonds_sum / count});
   }
 
   void frames(const Simulation& sim) {
-    const FrameView f = frame(sim);
+    const std::vector<double> bonds = bond_fraction(sim);
+    FrameView f = frame(sim);
+    f.bond_fraction = bonds;
     const fs::path stem = dir_ / "frames" / fmt::format("frame-{:09d}", sim.step_count());
     if (scene_.outputs.xyz) io::write_xyz(fs::path(stem).replace_extension(".xyz"), f);
     if (scene_.outputs.vtk) io::write_vtk(fs::path(stem).replace_extension(".vtk"), f);
@@ -116,6 +140,8 @@ class Outputs {
   fs::path dir_;
   double psi0_;
   std::unique_ptr<io::CsvTable> thermo_;
+  std::vector<analysis::Bond> bonds_;
+  std::optional<LatticeKind> lattice_;
   render::RenderSettings settings_;
 };
 

@@ -170,16 +170,20 @@ void write_xyz(const std::filesystem::path& path, const FrameView& frame) {
     const Box& box = frame.box;
     const Vec3 L = box.lengths();
     const auto flag = [&box](int a) { return box.periodic(a) ? 'T' : 'F'; };
+    const bool bonds = frame.bond_fraction.size() == s.size() && !s.empty();
     fmt::memory_buffer buf;
     fmt::format_to(fmt::appender(buf), "{}\n", s.size());
     fmt::format_to(fmt::appender(buf),
                    "Lattice=\"{} 0 0 0 {} 0 0 0 {}\" Origin=\"{} {} {}\" Properties={} pbc=\"{} {} {}\" "
                    "Time={} Step={}\n",
-                   L[0], L[1], L[2], box.lo()[0], box.lo()[1], box.lo()[2], kProperties, flag(0), flag(1), flag(2),
-                   frame.time, frame.step);
+                   L[0], L[1], L[2], box.lo()[0], box.lo()[1], box.lo()[2],
+                   bonds ? std::string(kProperties) + ":bonds:R:1" : std::string(kProperties), flag(0), flag(1),
+                   flag(2), frame.time, frame.step);
     for (std::size_t i = 0; i < s.size(); ++i) {
-      fmt::format_to(fmt::appender(buf), "{} {} {} {} {} {} {} {} {}\n", s.id[i], s.x[i], s.y[i], s.z[i], s.vx[i],
+      fmt::format_to(fmt::appender(buf), "{} {} {} {} {} {} {} {} {}", s.id[i], s.x[i], s.y[i], s.z[i], s.vx[i],
                      s.vy[i], s.vz[i], s.psi[i], frame.temperature(i));
+      if (bonds) fmt::format_to(fmt::appender(buf), " {}", frame.bond_fraction[i]);
+      buf.push_back('\n');
       if (buf.size() > kFlushBytes) {
         out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
         buf.clear();
