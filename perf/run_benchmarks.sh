@@ -2,9 +2,11 @@
 # Builds molten_bench with the release preset, runs the whole suite (about 6-8
 # minutes on 2 cores), writes <results>/<UTC timestamp>.json and prints the
 # parallel/reference kernel ratio and the headline figures from it
-# (perf/summarise_results.py; docs/performance.md explains each figure).
+# (perf/summarise_results.py; docs/performance.md explains each figure). It also
+# prints how much CPU other processes took during the run: on a shared machine
+# a busy neighbour slows the 2-thread benchmarks most.
 #
-# usage: perf/run_benchmarks.sh [--quick] [--results DIR] [--build-dir DIR] [--no-build] [-- molten_bench args...]
+# usage: perf/run_benchmarks.sh [--quick] [--results DIR] [--build-dir DIR] [--no-build] [-- ARGS...]
 #   --quick          only the 32k sizes, --benchmark_min_time=0.01, 1 repetition, 20 steps: proves the suite runs
 #   --results DIR    where the JSON goes (default: results/, git-ignored)
 #   --build-dir DIR  configure the release preset into DIR with tests off, instead of build/release

@@ -6,7 +6,12 @@ both measured in the same run. Every figure is the median over the run's
 repetitions; "spread" is (max - min) / median of the real time over them.
 Standard library only.
 
-usage: perf/summarise_results.py RESULTS.json
+usage: perf/summarise_results.py RESULTS.json [MORE.json ...]
+
+With several files (e.g. runs of one --benchmark_filter each) the benchmarks
+are pooled; a benchmark present in more than one file is taken from the last.
+Ratios are only meaningful between benchmarks of the same file: the
+parallel/reference table says when its two figures come from different files.
 """
 
 import json
@@ -18,11 +23,12 @@ NAME = re.compile(r"^(?P<bench>[a-z_]+(?:/[a-z_]+)?)/N:(?P<n>\d+)/(?P<threads>om
 UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to milliseconds
 
 
-def load(path):
+def load(path, source):
     with open(path, encoding="utf-8") as f:
         data = json.load(f)
     runs = {}
     for b in data.get("benchmarks", []):
+        b["_source"] = source
         if b.get("run_type", "iteration") != "iteration" or b.get("error_occurred"):
             continue
         m = NAME.match(b.get("run_name", b["name"]))
@@ -39,6 +45,7 @@ class Figure:
 
     def __init__(self, reps):
         self.reps = reps
+        self.source = reps[0]["_source"]
         self.ms = [r["real_time"] * UNIT[r.get("time_unit", "ns")] for r in reps]
 
     @property
@@ -78,12 +85,16 @@ def table(title, header, rows):
 
 
 def main(argv):
-    if len(argv) != 2:
+    if len(argv) < 2:
         print(__doc__, file=sys.stderr)
         return 2
-    context, runs = load(argv[1])
+    contexts, runs = [], {}
+    for source, path in enumerate(argv[1:]):
+        context, file_runs = load(path, source)
+        contexts.append(context)
+        runs.update(file_runs)
     if not runs:
-        print(f"{argv[1]}: no molten_bench results", file=sys.stderr)
+        print(f"{' '.join(argv[1:])}: no molten_bench results", file=sys.stderr)
         return 1
     fig = {k: Figure(v) for k, v in runs.items()}
     sizes = sorted({k[1] for k in fig})
@@ -92,10 +103,13 @@ def main(argv):
     get = lambda bench, n, t: fig.get((bench, n, t))
     reps = sorted({len(f.reps) for f in fig.values()})
 
-    print(f"molten_bench results: {argv[1]}")
-    print(f"  date {context.get('date', '?')}, host {context.get('host_name', '?')}, "
-          f"{context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz, "
-          "load average at start " + " ".join(f"{x:.2f}" for x in context.get("load_avg", [])))
+    for source, (path, context) in enumerate(zip(argv[1:], contexts)):
+        tag = f"[{source}] " if len(contexts) > 1 else ""
+        print(f"{tag}molten_bench results: {path}")
+        print(f"  date {context.get('date', '?')}, host {context.get('host_name', '?')}, "
+              f"{context.get('num_cpus', '?')} CPUs at {context.get('mhz_per_cpu', '?')} MHz, "
+              "load average at start " + " ".join(f"{x:.2f}" for x in context.get("load_avg", [])))
+    context = contexts[-1]
     print(f"  repetitions per benchmark: {', '.join(map(str, reps))} (figures are medians); "
           f"OpenMP thread counts: {', '.join(map(str, threads))}; "
           f"whole step: {context.get('molten_steps', '?')} steps per run")
@@ -104,8 +118,9 @@ def main(argv):
     for n in sizes:
         par, ref = get("kernel_parallel/force_heat", n, tmax), get("kernel_reference/force_heat", n, 1)
         par1 = get("kernel_parallel/force_heat", n, 1)
-        ratio = par.time_ms / ref.time_ms if par and ref else None
-        ratio1 = par1.time_ms / ref.time_ms if par1 and ref else None
+        same = lambda a: a and ref and a.source == ref.source  # a ratio needs one run
+        ratio = par.time_ms / ref.time_ms if same(par) else None
+        ratio1 = par1.time_ms / ref.time_ms if same(par1) else None
         agree = ref.counter("max_rel_force_diff") if ref else None
         rows.append([si(n), fmt(ref and ref.time_ms, ".2f"), fmt(par and par.time_ms, ".2f"),
                      fmt(ratio, ".3f"), fmt(ratio and 1 / ratio, ".2f"),
@@ -151,10 +166,11 @@ def main(argv):
            f"ms/step ({tmax} thr)"], rows)
 
     rows = [[b, si(n), t, len(f.reps), f"{f.time_ms:.3f}", f"{min(f.ms):.3f}", f"{max(f.ms):.3f}",
-             f"{100 * f.spread:.1f}"]
+             f"{100 * f.spread:.1f}"] + ([f.source] if len(contexts) > 1 else [])
             for (b, n, t), f in sorted(fig.items(), key=lambda kv: (kv[0][1], kv[0][0], kv[0][2]))]
     table("Every benchmark: real time per iteration over the repetitions",
-          ["benchmark", "N", "threads", "reps", "median ms", "min ms", "max ms", "spread %"], rows)
+          ["benchmark", "N", "threads", "reps", "median ms", "min ms", "max ms", "spread %"]
+          + (["file"] if len(contexts) > 1 else []), rows)
     return 0
 
 
