@@ -7,6 +7,9 @@ target_compile_options(molten_flags INTERFACE
   # ISO mode turns contraction off; FMA is allowed explicitly. Results stay
   # independent of the thread count because every particle's sums keep one order.
   -ffp-contract=fast
+  # sqrt() setting errno keeps GCC from vectorising the pair loop; results are
+  # unchanged (IEEE sqrt is exact) and nothing in molten reads errno.
+  -fno-math-errno
   # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105651).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
