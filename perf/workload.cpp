@@ -99,6 +99,4 @@ const reference::NeighbourSets& reference_sets(int cells) {
   return *it->second;
 }
 
-void release_reference_sets(int cells) { sets_cache().erase(cells); }
-
 }  // namespace molten::perf

@@ -57,7 +57,4 @@ Workload& standard_workload(int cells);
 // ascending), cached per size: O(listed pairs), never the O(N^2) brute force.
 const reference::NeighbourSets& reference_sets(int cells);
 
-// Frees the cached NeighbourSets of one size once its benchmarks are done.
-void release_reference_sets(int cells);
-
 }  // namespace molten::perf
