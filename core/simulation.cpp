@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <limits>
 
 #include "kernels/reference/pair_kernel.hpp"
 
@@ -52,13 +53,14 @@ Simulation::Simulation(Resuming, ParticleStore store, Box box, PairModel model, 
   const bool sources = environment_.heat.dissipation > 0.0 || !environment_.heat.regions.empty() ||
                        std::any_of(environment_.objects.begin(), environment_.objects.end(),
                                    [](const CollisionObject& o) { return o.heat.has_value(); });
-  const bool heat = integrator_.heat && (kernel_.model().material.conductivity > 0.0 || sources);
+  const bool heat = integrator_.heat && (kernel_.model().conducts() || sources);
   integrator_.heat = heat;
   if (!integrator_.mechanics && !heat) {
     throw std::invalid_argument("integrator: with mechanics and heat both off there is nothing to integrate");
   }
-  features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false}, psi_zero && !heat);
-  heat_features_ = select_features(kernel_.model(), {false, true, false}, false);
+  const bool k_column = store_.has_conductivity();
+  features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false}, psi_zero && !heat, k_column);
+  heat_features_ = select_features(kernel_.model(), {false, true, false}, false, k_column);
   box_.require_minimum_image(list_.range());
 }
 
@@ -143,16 +145,27 @@ void Simulation::run(long steps) {
 
 void Simulation::check_validity(long step) const {
   // Only a force on the particles depends on the depth e_ij.
-  const Material& m = model().material;
-  if (m.validity != Validity::error || !features_.force || !features_.thermoelastic) return;
-  const double limit = m.h * m.e_o;
+  const PairModel& model = kernel_.model();
+  if (model.material.validity != Validity::error || !features_.force || !features_.thermoelastic) return;
+  // A particle of material a keeps every pair's depth positive while psi is
+  // below min_b h_ab e_o,ab (the mixed values; h e_o itself with one material).
+  std::vector<double> limits(model.material_count());
+  for (std::size_t a = 0; a < limits.size(); ++a) {
+    limits[a] = std::numeric_limits<double>::infinity();
+    for (std::size_t b = 0; b < limits.size(); ++b) {
+      const MixedPair p = mix(model.material_at(a), model.material_at(b));
+      limits[a] = std::min(limits[a], p.h * p.e_o);
+    }
+  }
   std::size_t first = store_.size();
   const double* psi = store_.psi.data();
+  const std::int32_t* material = store_.material.data();
+  const double* limit = limits.data();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < store_.size(); ++i) {
-    if (psi[i] >= limit && i < first) first = i;
+    if (psi[i] >= limit[material[i]] && i < first) first = i;
   }
-  if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], limit);
+  if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], limits[material[first]]);
 }
 
 void Simulation::check_finite() const {

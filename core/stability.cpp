@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "kernels/features.hpp"
 #include "kernels/pair_formulas.hpp"
 
 namespace molten {
@@ -16,6 +17,8 @@ int StabilityEstimate::heat_substeps_for(double dt, double safety) const {
 StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, const PairModel& model,
                                      const NeighbourList& list) {
   const pair::Constants c = pair::Constants::from(model);
+  const pair::MixingTable table = pair::MixingTable::from(model);
+  const Conduction conduction = conduction_for(model, s.has_conductivity());
   const Material& p = model.material;
   const double mm = p.m, nn = p.n;
   const std::size_t n = s.size();
@@ -30,16 +33,19 @@ StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, con
       const std::uint32_t j = list.neighbour(i, k);
       const Vec3 d = box.minimum_image(s.position(j) - s.position(i));
       const double r2 = d.squaredNorm();
-      if (!(r2 < c.cutoff2)) continue;
+      const pair::PairCoefficients pc = model.mixed_pairs()
+                                            ? pair::coefficients_at(table.at(s.material[i], s.material[j]), s.psi[i], s.psi[j])
+                                            : pair::PairCoefficients{c.two_h_e_o, c.inv_2h, c.geometry};
+      if (!(r2 < pc.geometry.cutoff2)) continue;
       r2_min = std::min(r2_min, r2);
       const double r = std::sqrt(r2);
-      const double sr = p.r_o / r;
+      const double sr = pc.geometry.r_o / r;
       // |phi''| and |phi'|/r per unit depth, unweighted m-n.
       const double d2 = std::abs(mm * nn * ((nn + 1) * std::pow(sr, nn) - (mm + 1) * std::pow(sr, mm))) /
                         ((nn - mm) * r2);
       const double d1 = std::abs(mm * nn * (std::pow(sr, mm) - std::pow(sr, nn))) / ((nn - mm) * r2);
-      const double w = p.weight == WeightKind::cubic ? pair::cubic_weight(r, c).w : 1.0;
-      const double kappa = w * std::abs(pair::depth(s.psi[i], s.psi[j], c)) * (d2 + d1);
+      const double w = p.weight == WeightKind::cubic ? pair::cubic_weight(r, pc.geometry).w : 1.0;
+      const double kappa = w * std::abs(pair::depth(s.psi[i], s.psi[j], pc.two_h_e_o, pc.inv_2h)) * (d2 + d1);
       mech_i += kappa * (1.0 / s.mass[i] + 1.0 / std::sqrt(s.mass[i] * s.mass[j]));
 
       const double sigma_j = s.has_specific_heat() ? s.specific_heat[j] : p.specific_heat;
@@ -47,7 +53,11 @@ StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, con
       const double norm = model.heat_scaling == HeatScaling::symmetric
                               ? pair::symmetric_scale(s.n_neighbours[i], s.n_neighbours[j])
                               : 1.0 / s.n_neighbours[i];
-      heat_i += c.heat_factor * norm / r2 * (c_i + c_j);
+      const double heat_weight = model.heat_weight == HeatWeight::smooth ? w : 1.0;
+      const double k_ij = conduction == Conduction::uniform        ? p.conductivity
+                          : conduction == Conduction::per_particle ? pair::harmonic_mean(s.conductivity[i], s.conductivity[j])
+                                                                   : c.tensor.bound();
+      heat_i += c.geometric_factor * k_ij * heat_weight * norm / r2 * (c_i + c_j);
     }
     omega2 = std::max(omega2, mech_i);
     lambda = std::max(lambda, heat_i);

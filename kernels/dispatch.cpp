@@ -6,7 +6,8 @@
 
 namespace molten {
 
-KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero) {
+KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero,
+                               bool per_particle_conductivity) {
   const Material& p = model.material;
   KernelFeatures f;
   f.force = request.force;
@@ -18,11 +19,14 @@ KernelFeatures select_features(const PairModel& model, KernelRequest request, bo
   f.norm = model.heat_scaling == HeatScaling::symmetric ? HeatNorm::symmetric : HeatNorm::per_particle;
   f.damping = model.pair_damping > 0.0;
   f.validity = p.validity;
+  f.pairing = model.mixed_pairs() ? Pairing::mixed : Pairing::uniform;
+  f.conduction = conduction_for(model, per_particle_conductivity);
+  f.heat_weight = model.heat_weight;
   return canonical(f);
 }
 
 ParallelPairKernel::ParallelPairKernel(const PairModel& model)
-    : model_(model), constants_(pair::Constants::from(model)) {
+    : model_(model), constants_(pair::Constants::from(model)), mixing_(pair::MixingTable::from(model)) {
   model_.validate();
 }
 
@@ -30,13 +34,21 @@ KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& 
                                             ParticleStore& store) const {
   features = canonical(features);
   const parallel::KernelFn kernel = parallel::find_kernel(features);
-  if (kernel == nullptr) throw std::logic_error("dispatch: no kernel computes neither force nor heat");
+  if (kernel == nullptr) {
+    throw std::logic_error(features.force || features.heat
+                               ? "dispatch: no kernel is compiled for this feature set (the extended physics needs "
+                                 "the cubic weight and the seed or dimension heat scaling)"
+                               : "dispatch: no kernel computes neither force nor heat");
+  }
   if (list.size() != store.size()) throw std::logic_error("dispatch: neighbour list is out of date");
+  if (features.heat && features.conduction == Conduction::per_particle && !store.has_conductivity()) {
+    throw std::logic_error("dispatch: per-particle conduction needs the store's conductivity column");
+  }
   if (features.heat) {
     update_temperatures(model_, store);
     if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
   }
-  return kernel(constants_, box, list, store);
+  return kernel(constants_, mixing_, box, list, store);
 }
 
 void update_temperatures(const PairModel& model, ParticleStore& store) {

@@ -21,8 +21,10 @@ struct KernelRequest {
 };
 
 // The canonical feature set for a model and request. `psi_constant_zero` says
-// every psi is zero and stays so (no heat), which lets the kernel skip psi.
-KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero);
+// every psi is zero and stays so (no heat), which lets the kernel skip psi;
+// `per_particle_conductivity` says the store has a k_i column.
+KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero,
+                               bool per_particle_conductivity = false);
 
 // Runs the parallel path for a model: fills the theta column before a heat
 // kernel, runs the n_i pass the symmetric norm needs, then the kernel.
@@ -35,10 +37,12 @@ class ParallelPairKernel {
 
   [[nodiscard]] const PairModel& model() const { return model_; }
   [[nodiscard]] const pair::Constants& constants() const { return constants_; }
+  [[nodiscard]] const pair::MixingTable& mixing() const { return mixing_; }
 
  private:
   PairModel model_;
   pair::Constants constants_;
+  pair::MixingTable mixing_;
 };
 
 // theta_i = psi_i / (sigma_i m_i), eq. 6.5, into the theta column (parallel).

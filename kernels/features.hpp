@@ -11,6 +11,11 @@ namespace molten {
 
 enum class Exponents { m2n4, general };      // m = 2, n = 4 needs no square root for the shape
 enum class HeatNorm { per_particle, symmetric };  // 1/n_i, or 2/(n_i + n_j) (needs n_j first)
+// Where a pair's coefficients come from: the model's one material, or a table
+// of material pairs (several materials, or thermal expansion 6.15 scaling r_o with psi).
+enum class Pairing { uniform, mixed };
+// k_ij of eq. 6.7: the material's k, the harmonic mean of per-particle k_i, or d^T K d / r^2.
+enum class Conduction { uniform, per_particle, tensor };
 
 struct KernelFeatures {
   bool force = true;          // forces on particles
@@ -22,9 +27,23 @@ struct KernelFeatures {
   HeatNorm norm = HeatNorm::per_particle;
   bool damping = false;       // pair damping along bonds (reads velocities)
   Validity validity = Validity::error;  // the e_ij <= 0 branch (only with thermoelastic)
+  // The extended physics (docs/model.md). Its kernels are compiled for the
+  // cubic weight and the per-particle norm only: see instantiable().
+  Pairing pairing = Pairing::uniform;
+  Conduction conduction = Conduction::uniform;
+  HeatWeight heat_weight = HeatWeight::full;
 
+  [[nodiscard]] constexpr bool extended() const {
+    return pairing != Pairing::uniform || conduction != Conduction::uniform || heat_weight != HeatWeight::full;
+  }
   constexpr bool operator==(const KernelFeatures&) const = default;
 };
+
+// How k_ij is formed for a model whose store has (or lacks) a per-particle k column.
+inline Conduction conduction_for(const PairModel& model, bool per_particle_column) {
+  if (model.material.conductivity_tensor) return Conduction::tensor;
+  return per_particle_column ? Conduction::per_particle : Conduction::uniform;
+}
 
 // The one representative of each group of equivalent feature sets: fields a
 // kernel does not use are set to their defaults, so they are instantiated once.
@@ -36,15 +55,23 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
     f.exponents = Exponents::m2n4;
     f.damping = false;
   }
-  if (!f.heat) f.norm = HeatNorm::per_particle;
+  if (!f.heat) {
+    f.norm = HeatNorm::per_particle;
+    f.conduction = Conduction::uniform;
+    f.heat_weight = HeatWeight::full;
+  }
   if (f.heat && f.force) f.thermoelastic = true;
   if (!f.thermoelastic) f.validity = Validity::error;
   return f;
 }
 
-constexpr bool instantiable(KernelFeatures f) { return (f.force || f.heat) && canonical(f) == f; }
+constexpr bool instantiable(KernelFeatures f) {
+  if (!(f.force || f.heat) || canonical(f) != f) return false;
+  return !f.extended() || (f.weight == WeightKind::cubic && f.norm == HeatNorm::per_particle);
+}
 
-// Dense index over all combinations, for the dispatch table.
+// Dense index over the combinations of the fields before `pairing`, for the
+// dispatch table (the extended fields pick one of several such tables).
 inline constexpr std::uint32_t kFeatureCombinations = 768;
 
 constexpr std::uint32_t feature_index(KernelFeatures f) {
@@ -56,8 +83,8 @@ constexpr std::uint32_t feature_index(KernelFeatures f) {
          static_cast<std::uint32_t>(f.validity) << 8;
 }
 
-constexpr KernelFeatures features_from_index(std::uint32_t i) {
-  KernelFeatures f;
+constexpr KernelFeatures features_from_index(std::uint32_t i, KernelFeatures extended = {}) {
+  KernelFeatures f = extended;
   f.force = (i & 1u) != 0;
   f.heat = (i & 2u) != 0;
   f.energy = (i & 4u) != 0;

@@ -7,11 +7,27 @@
 // to particle i's force is force_over_r * d, with force_over_r = (dU/dr) / r.
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 #include "features.hpp"
 #include "pair_model.hpp"
 
 namespace molten::pair {
+
+// The lengths of one pair's potential and weight: the model's (Constants::geometry),
+// or a mixed material pair's scaled by thermal expansion (at_scale).
+struct Geometry {
+  double r_o = 1.0, r_o2 = 1.0;
+  double r_a = 1.0, inv_width = 1.0;  // cubic weight: 1 / (r_b - r_a)
+  double cutoff2 = 3.0;               // membership: r^2 < cutoff2 (kMembershipTolerance applied)
+
+  // Eq. 6.15 applied to every length of the pair: r_o, r_a, r_b times s.
+  [[nodiscard]] Geometry at_scale(double s) const {
+    const double s2 = s * s;
+    return {r_o * s, r_o2 * s2, r_a * s, inv_width / s, cutoff2 * s2};
+  }
+};
 
 // Per-step constants derived from a PairModel, so the pair loop does no division
 // by parameters and no parameter lookups.
@@ -19,17 +35,41 @@ struct Constants {
   double e_o = 1.0;
   double two_h_e_o = 24.0;        // 2 h e_o: psi_i + psi_j at which e_ij vanishes
   double inv_2h = 1.0 / 24.0;
-  double r_o = 1.0, r_o2 = 1.0;
+  Geometry geometry;
   int m = 2, n = 4;
   double inv_n_minus_m = 0.5;     // 1 / (n - m)
   double mn_over_n_minus_m = 4.0; // m n / (n - m)
-  double r_a = 1.0, inv_width = 1.0;  // cubic weight: 1 / (r_b - r_a)
-  double cutoff2 = 3.0;           // membership: r^2 < cutoff2 (kMembershipTolerance applied)
-  double heat_factor = 4.0;       // k times the geometric factor: 4 (seed, symmetric) or 2d (dimension)
+  double geometric_factor = 4.0;  // 4 (seed, symmetric) or 2d (dimension): the factor where k is per pair
+  double heat_factor = 4.0;       // k times the geometric factor (Conduction::uniform)
   double pair_damping = 0.0;      // gamma of the bond dashpot
+  ConductivityTensor tensor;      // K of Conduction::tensor
 
   static Constants from(const PairModel& model);
 };
+
+// The coefficients of one pair of materials (PairModel::material_at), after
+// the mixing rules: what Pairing::mixed gathers per pair.
+struct MixedCoefficients {
+  double two_h_e_o, inv_2h;
+  Geometry geometry;    // at psi = 0
+  double expansion;     // alpha of eq. 6.15
+  double h_e_o;         // mean psi beyond which the expansion stops growing (the validity limit)
+};
+
+// The table of all material pairs, row-major by (material_i, material_j).
+struct MixingTable {
+  std::size_t materials = 0;
+  std::vector<MixedCoefficients> pairs;
+
+  static MixingTable from(const PairModel& model);
+  [[nodiscard]] const MixedCoefficients& at(std::int32_t a, std::int32_t b) const {
+    return pairs[static_cast<std::size_t>(a) * materials + static_cast<std::size_t>(b)];
+  }
+};
+
+inline Geometry geometry_of(double r_o, double r_a, double r_b, double cutoff) {
+  return {r_o, r_o * r_o, r_a, 1.0 / (r_b - r_a), cutoff * cutoff * (1.0 - kMembershipTolerance)};
+}
 
 inline Constants Constants::from(const PairModel& model) {
   const Material& p = model.material;
@@ -37,27 +77,67 @@ inline Constants Constants::from(const PairModel& model) {
   c.e_o = p.e_o;
   c.two_h_e_o = 2.0 * p.h * p.e_o;
   c.inv_2h = 1.0 / (2.0 * p.h);
-  c.r_o = p.r_o;
-  c.r_o2 = p.r_o * p.r_o;
+  const double rc = p.weight == WeightKind::cubic ? p.r_b : p.r_c;
+  c.geometry = geometry_of(p.r_o, p.r_a, p.r_b, rc);
+  if (p.weight != WeightKind::cubic) c.geometry.inv_width = 0.0;
   c.m = p.m;
   c.n = p.n;
   c.inv_n_minus_m = 1.0 / (p.n - p.m);
   c.mn_over_n_minus_m = static_cast<double>(p.m * p.n) / (p.n - p.m);
-  c.r_a = p.r_a;
-  c.inv_width = p.weight == WeightKind::cubic ? 1.0 / (p.r_b - p.r_a) : 0.0;
-  const double rc = model.cutoff();
-  c.cutoff2 = rc * rc * (1.0 - kMembershipTolerance);
   const double geometric = model.heat_scaling == HeatScaling::dimension ? 2.0 * model.dimension : 4.0;
+  c.geometric_factor = geometric;
   c.heat_factor = p.conductivity * geometric;
   c.pair_damping = model.pair_damping;
+  if (p.conductivity_tensor) c.tensor = *p.conductivity_tensor;
   return c;
+}
+
+inline MixingTable MixingTable::from(const PairModel& model) {
+  MixingTable t;
+  t.materials = model.material_count();
+  for (std::size_t a = 0; a < t.materials; ++a) {
+    for (std::size_t b = 0; b < t.materials; ++b) {
+      const MixedPair p = mix(model.material_at(a), model.material_at(b));
+      t.pairs.push_back({2.0 * p.h * p.e_o, 1.0 / (2.0 * p.h), geometry_of(p.r_o, p.r_a, p.r_b, p.r_b),
+                         p.expansion, p.h * p.e_o});
+    }
+  }
+  return t;
+}
+
+// Thermal expansion, eq. 6.15 with psi_1 = 0: the pair's lengths scale by
+// 1 + alpha psibar, psibar = (psi_i + psi_j)/2 held within +-h e_o (past the
+// validity limit the bound pair is gone, and the list's range stays finite).
+inline double expansion_scale(double psi_i, double psi_j, double alpha, double h_e_o) {
+  double mean = 0.5 * (psi_i + psi_j);
+  mean = mean > h_e_o ? h_e_o : (mean < -h_e_o ? -h_e_o : mean);
+  return 1.0 + alpha * mean;
+}
+
+// What a mixed pair uses of its table entry at the particles' psi.
+struct PairCoefficients {
+  double two_h_e_o, inv_2h;
+  Geometry geometry;
+};
+inline PairCoefficients coefficients_at(const MixedCoefficients& m, double psi_i, double psi_j) {
+  return {m.two_h_e_o, m.inv_2h, m.geometry.at_scale(expansion_scale(psi_i, psi_j, m.expansion, m.h_e_o))};
+}
+
+// k_ij of two particles of conductivities k_i, k_j: the harmonic mean, which is
+// the series conductance of two half-bonds (zero if either is zero).
+inline double harmonic_mean(double k_i, double k_j) {
+  const double sum = k_i + k_j;
+  return sum > 0.0 ? 2.0 * k_i * k_j / sum : 0.0;
 }
 
 // Thermoelastic depth, eq. 6.13: e_ij = e_o - (psi_i + psi_j) / (2h), written as
 // (2h e_o - psi_i - psi_j) / (2h) so that it is exactly zero at the validity
 // limit psi_i + psi_j = 2h e_o, with or without FMA contraction.
+inline double depth(double psi_i, double psi_j, double two_h_e_o, double inv_2h) {
+  return (two_h_e_o - (psi_i + psi_j)) * inv_2h;
+}
 inline double depth(double psi_i, double psi_j, const Constants& c) {
-  return (c.two_h_e_o - (psi_i + psi_j)) * c.inv_2h;
+  return depth(psi_i, psi_j, c.two_h_e_o, c.inv_2h);
 }
 
 struct WeightValue {
@@ -67,10 +147,10 @@ struct WeightValue {
 
 // Cubic weight, branch-free so it vectorises: t = clamp((r - r_a)/(r_b - r_a), 0, 1),
 // w = 2t^3 - 3t^2 + 1, w' = 6t(t - 1)/(r_b - r_a). w and w' are continuous at both ends.
-inline WeightValue cubic_weight(double r, const Constants& c) {
-  double t = (r - c.r_a) * c.inv_width;
+inline WeightValue cubic_weight(double r, const Geometry& g) {
+  double t = (r - g.r_a) * g.inv_width;
   t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-  return {1.0 + t * t * (2.0 * t - 3.0), 6.0 * t * (t - 1.0) * c.inv_width};
+  return {1.0 + t * t * (2.0 * t - 3.0), 6.0 * t * (t - 1.0) * g.inv_width};
 }
 
 inline double int_power(double s, int k) {
@@ -87,14 +167,14 @@ struct Shape {
 // The m-n shape per unit depth. The m = 2, n = 4 path needs only r^2:
 // phi = s^4 - 2 s^2, (dphi/dr)/r = 4 (s^2 - s^4) / r^2.
 template <Exponents E>
-inline Shape mn_shape(double r2, double inv_r, const Constants& c) {
+inline Shape mn_shape(double r2, double inv_r, const Geometry& g, const Constants& c) {
   if constexpr (E == Exponents::m2n4) {
     const double inv_r2 = 1.0 / r2;
-    const double s2 = c.r_o2 * inv_r2;
+    const double s2 = g.r_o2 * inv_r2;
     const double s4 = s2 * s2;
     return {s4 - 2.0 * s2, 4.0 * (s2 - s4) * inv_r2};
   } else {
-    const double s = c.r_o * inv_r;
+    const double s = g.r_o * inv_r;
     const double sm = int_power(s, c.m);
     const double sn = int_power(s, c.n);
     return {(c.m * sn - c.n * sm) * c.inv_n_minus_m, c.mn_over_n_minus_m * (sm - sn) * inv_r * inv_r};
@@ -109,16 +189,16 @@ struct PairTerms {
 // The weighted thermoelastic m-n pair: energy and the exact radial derivative
 // with the depth e held fixed (the force is the gradient at frozen psi).
 template <Exponents E, WeightKind W>
-inline PairTerms pair_terms(double r2, double e, const Constants& c) {
+inline PairTerms pair_terms(double r2, double e, const Geometry& g, const Constants& c) {
   if constexpr (W == WeightKind::cubic) {
     const double r = std::sqrt(r2);
     const double inv_r = 1.0 / r;
-    const WeightValue wv = cubic_weight(r, c);
-    const Shape s = mn_shape<E>(r2, inv_r, c);
+    const WeightValue wv = cubic_weight(r, g);
+    const Shape s = mn_shape<E>(r2, inv_r, g, c);
     return {e * wv.w * s.phi, e * (wv.dw_dr * inv_r * s.phi + wv.w * s.dphi_over_r)};
   } else {
     const double inv_r = E == Exponents::m2n4 ? 0.0 : 1.0 / std::sqrt(r2);
-    const Shape s = mn_shape<E>(r2, inv_r, c);
+    const Shape s = mn_shape<E>(r2, inv_r, g, c);
     return {e * s.phi, e * s.dphi_over_r};
   }
 }
@@ -129,13 +209,13 @@ inline PairTerms pair_terms(double r2, double e, const Constants& c) {
 // and w' <= 0 there) and vanishes as e_gas -> 0, so the switch at e_ij = 0 is
 // continuous.
 template <Exponents E, WeightKind W>
-inline PairTerms repulsive_terms(double r2, double e_gas, const Constants& c) {
+inline PairTerms repulsive_terms(double r2, double e_gas, const Geometry& g, const Constants& c) {
   const double r = std::sqrt(r2);
   const double inv_r = 1.0 / r;
-  const Shape s = mn_shape<E>(r2, inv_r, c);
+  const Shape s = mn_shape<E>(r2, inv_r, g, c);
   WeightValue wv{1.0, 0.0};
-  if constexpr (W == WeightKind::cubic) wv = cubic_weight(r, c);
-  const double inside = r2 < c.r_o2 ? e_gas : 0.0;
+  if constexpr (W == WeightKind::cubic) wv = cubic_weight(r, g);
+  const double inside = r2 < g.r_o2 ? e_gas : 0.0;
   const double lifted = s.phi + 1.0;
   return {inside * wv.w * lifted, inside * (wv.dw_dr * inv_r * lifted + wv.w * s.dphi_over_r)};
 }
@@ -143,14 +223,14 @@ inline PairTerms repulsive_terms(double r2, double e_gas, const Constants& c) {
 // The thermoelastic pair under a validity policy (pair_model.hpp, Validity).
 // With `error` the caller guarantees e_ij > 0 (Simulation checks psi < h e_o).
 template <Exponents E, WeightKind W, Validity V>
-inline PairTerms thermoelastic_terms(double r2, double e, const Constants& c) {
+inline PairTerms thermoelastic_terms(double r2, double e, const Geometry& g, const Constants& c) {
   if constexpr (V == Validity::error) {
-    return pair_terms<E, W>(r2, e, c);
+    return pair_terms<E, W>(r2, e, g, c);
   } else if constexpr (V == Validity::clamp) {
-    return pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, c);
+    return pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, g, c);
   } else {
-    const PairTerms bound = pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, c);
-    const PairTerms gas = repulsive_terms<E, W>(r2, e < 0.0 ? -e : 0.0, c);
+    const PairTerms bound = pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, g, c);
+    const PairTerms gas = repulsive_terms<E, W>(r2, e < 0.0 ? -e : 0.0, g, c);
     return {bound.energy + gas.energy, bound.force_over_r + gas.force_over_r};
   }
 }
@@ -159,9 +239,9 @@ inline PairTerms thermoelastic_terms(double r2, double e, const Constants& c) {
 // i is damping_over_r2 * d with damping_over_r2 = gamma w(r) ((v_j - v_i) . d) / r^2.
 // It opposes relative motion along the bond only, and conserves momentum.
 template <WeightKind W>
-inline double damping_over_r2(double r2, double dv_dot_d, const Constants& c) {
+inline double damping_over_r2(double r2, double dv_dot_d, const Geometry& g, const Constants& c) {
   double w = 1.0;
-  if constexpr (W == WeightKind::cubic) w = cubic_weight(std::sqrt(r2), c).w;
+  if constexpr (W == WeightKind::cubic) w = cubic_weight(std::sqrt(r2), g).w;
   return c.pair_damping * w * dv_dot_d / r2;
 }
 

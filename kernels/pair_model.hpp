@@ -2,8 +2,11 @@
 // The material and pair-model parameters of the thermal-particle model
 // (docs/model.md maps each to the seed's equations).
 
+#include <array>
 #include <cmath>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace molten {
 
@@ -24,6 +27,22 @@ enum class HeatScaling { seed, dimension, symmetric };
 // the m-n shape shifted up by one and cut at its minimum r_o, as the seed suggests.
 enum class Validity { error, clamp, gas };
 
+// Which neighbours the heat sum of eq. 6.7 runs over, and how strongly:
+// `full` is the seed's form, every j in N_i = {r < r_b} at full strength;
+// `smooth` weights each term by w(r) and takes n_i = sum_j w(r_ij), so a
+// neighbour enters and leaves the sum continuously as it crosses r_b.
+enum class HeatWeight { full, smooth };
+
+// A symmetric 3x3 conductivity tensor K: k_ij = d^T K d / r^2 along the pair.
+struct ConductivityTensor {
+  double xx = 1.0, yy = 1.0, zz = 1.0, xy = 0.0, xz = 0.0, yz = 0.0;
+  [[nodiscard]] double along(double dx, double dy, double dz) const {
+    return xx * dx * dx + yy * dy * dy + zz * dz * dz + 2.0 * (xy * dx * dy + xz * dx * dz + yz * dy * dz);
+  }
+  // Upper bound of d^T K d / r^2 (Gershgorin), for the stability estimate.
+  [[nodiscard]] double bound() const;
+};
+
 struct Material {
   double e_o = 1.0;   // dissociation energy at zero thermal energy
   double r_o = 1.0;   // equilibrium separation
@@ -37,18 +56,42 @@ struct Material {
   double specific_heat = 1.0;         // sigma, eq. 6.5
   double conductivity = 1.0;          // k, eq. 6.7
   Validity validity = Validity::error;
+  double expansion = 0.0;             // alpha of eq. 6.15: r_o(psi) = r_o (1 + alpha psi)
+  std::optional<ConductivityTensor> conductivity_tensor;  // anisotropic K (replaces k)
 };
 
+// The coefficients of one pair of materials after the mixing rules
+// (docs/model.md, "Several materials"): e_o geometric mean, r_o, r_a, r_b, h
+// and alpha arithmetic means. k is mixed per particle pair (harmonic mean).
+struct MixedPair {
+  double e_o, r_o, r_a, r_b, h, expansion;
+};
+MixedPair mix(const Material& a, const Material& b);
+
 struct PairModel {
-  Material material;
+  Material material;  // material 0, and the only one of most scenes
+  // Materials 1, 2, ... (the store's material column indexes them). Their
+  // exponents, weight kind and validity policy must equal material 0's.
+  std::vector<Material> other_materials;
   HeatScaling heat_scaling = HeatScaling::seed;
+  HeatWeight heat_weight = HeatWeight::full;
   int dimension = 3;  // d of the `dimension` scaling: 2 for a sheet, 3 for a volume
   double pair_damping = 0.0;  // gamma of the bond dashpot (0: off)
 
-  // The interaction range: r_b for the cubic weight, r_c for `none`.
-  [[nodiscard]] double cutoff() const {
-    return material.weight == WeightKind::cubic ? material.r_b : material.r_c;
+  [[nodiscard]] std::size_t material_count() const { return 1 + other_materials.size(); }
+  [[nodiscard]] const Material& material_at(std::size_t k) const {
+    return k == 0 ? material : other_materials.at(k - 1);
   }
+  // Pairs need per-pair coefficients: several materials, or thermal expansion.
+  [[nodiscard]] bool mixed_pairs() const;
+  // Some pair conducts heat: a material with k > 0, or a non-zero tensor.
+  [[nodiscard]] bool conducts() const;
+  // The largest expansion factor 1 + |alpha| h e_o any pair can reach (1 without expansion).
+  [[nodiscard]] double max_expansion() const;
+
+  // The interaction range: r_b for the cubic weight, r_c for `none`; with
+  // several materials or expansion, the largest r_b any pair can reach.
+  [[nodiscard]] double cutoff() const;
   // Throws std::invalid_argument naming the offending parameter.
   void validate() const;
 };
@@ -61,6 +104,7 @@ struct PairModel {
 inline constexpr double kMembershipTolerance = 2e-9;
 
 const char* to_string(WeightKind w);
+const char* to_string(HeatWeight w);
 const char* to_string(HeatScaling s);
 const char* to_string(Validity v);
 

@@ -24,14 +24,14 @@ PairModel model_with(int m, int n, WeightKind weight = WeightKind::cubic) {
 
 template <Exponents E, WeightKind W>
 double energy_at(double r, double e, const pair::Constants& c) {
-  return pair::pair_terms<E, W>(r * r, e, c).energy;
+  return pair::pair_terms<E, W>(r * r, e, c.geometry, c).energy;
 }
 
 TEST(PairFormulas, MinimumIsMinusDepthAtEquilibrium) {
   for (auto [m, n] : {std::pair{2, 4}, {3, 6}, {6, 12}, {1, 2}}) {
     const pair::Constants c = pair::Constants::from(model_with(m, n));
     for (double e : {1.0, 0.3, 7.5}) {
-      const pair::PairTerms t = pair::pair_terms<Exponents::general, WeightKind::none>(1.0, e, c);
+      const pair::PairTerms t = pair::pair_terms<Exponents::general, WeightKind::none>(1.0, e, c.geometry, c);
       EXPECT_NEAR(t.energy, -e, 1e-14 * e) << "m = " << m << ", n = " << n;
       EXPECT_NEAR(t.force_over_r, 0.0, 1e-14 * e);
       // A minimum: higher on both sides.
@@ -54,22 +54,22 @@ TEST(PairFormulas, WeightAndSlopeContinuousAtBothEnds) {
   const pair::Constants c = pair::Constants::from(PairModel{});
   const double ra = 1.0, rb = std::sqrt(3.0), eps = 1e-9;
   for (double r : {ra, rb}) {
-    const pair::WeightValue below = pair::cubic_weight(r - eps, c), above = pair::cubic_weight(r + eps, c);
+    const pair::WeightValue below = pair::cubic_weight(r - eps, c.geometry), above = pair::cubic_weight(r + eps, c.geometry);
     EXPECT_NEAR(below.w, above.w, 1e-8);
     EXPECT_NEAR(below.dw_dr, above.dw_dr, 1e-7);
   }
-  EXPECT_DOUBLE_EQ(pair::cubic_weight(ra, c).w, 1.0);
-  EXPECT_DOUBLE_EQ(pair::cubic_weight(rb, c).w, 0.0);
-  EXPECT_DOUBLE_EQ(pair::cubic_weight(0.5, c).dw_dr, 0.0);
-  EXPECT_DOUBLE_EQ(pair::cubic_weight(2.0, c).dw_dr, 0.0);
+  EXPECT_DOUBLE_EQ(pair::cubic_weight(ra, c.geometry).w, 1.0);
+  EXPECT_DOUBLE_EQ(pair::cubic_weight(rb, c.geometry).w, 0.0);
+  EXPECT_DOUBLE_EQ(pair::cubic_weight(0.5, c.geometry).dw_dr, 0.0);
+  EXPECT_DOUBLE_EQ(pair::cubic_weight(2.0, c.geometry).dw_dr, 0.0);
   // Midpoint: t = 1/2 gives w = 1/2 and w' = -1.5 / (r_b - r_a).
-  const pair::WeightValue mid = pair::cubic_weight(0.5 * (ra + rb), c);
+  const pair::WeightValue mid = pair::cubic_weight(0.5 * (ra + rb), c.geometry);
   EXPECT_NEAR(mid.w, 0.5, 1e-15);
   EXPECT_NEAR(mid.dw_dr, -1.5 / (rb - ra), 1e-14);
   // The slope is the derivative of the value.
   for (double r = 1.01; r < 1.72; r += 0.05) {
-    const double fd = (pair::cubic_weight(r + 1e-6, c).w - pair::cubic_weight(r - 1e-6, c).w) / 2e-6;
-    EXPECT_NEAR(pair::cubic_weight(r, c).dw_dr, fd, 1e-8);
+    const double fd = (pair::cubic_weight(r + 1e-6, c.geometry).w - pair::cubic_weight(r - 1e-6, c.geometry).w) / 2e-6;
+    EXPECT_NEAR(pair::cubic_weight(r, c.geometry).dw_dr, fd, 1e-8);
   }
 }
 
@@ -77,8 +77,8 @@ TEST(PairFormulas, FastPathEqualsGeneralExponents) {
   const pair::Constants c = pair::Constants::from(PairModel{});
   for (double r = 0.6; r < 1.8; r += 0.0137) {
     const double inv_r = 1.0 / r;
-    const pair::Shape fast = pair::mn_shape<Exponents::m2n4>(r * r, inv_r, c);
-    const pair::Shape general = pair::mn_shape<Exponents::general>(r * r, inv_r, c);
+    const pair::Shape fast = pair::mn_shape<Exponents::m2n4>(r * r, inv_r, c.geometry, c);
+    const pair::Shape general = pair::mn_shape<Exponents::general>(r * r, inv_r, c.geometry, c);
     EXPECT_LT(scaled_error(fast.phi, general.phi), 1e-14) << "r = " << r;
     EXPECT_LT(scaled_error(fast.dphi_over_r, general.dphi_over_r), 1e-14) << "r = " << r;
   }
@@ -98,7 +98,7 @@ void check_pair_gradient(const PairModel& model, std::uint64_t seed) {
     if (std::abs(r - model.material.r_a) < 1e-3 || model.cutoff() - r < 1e-3) continue;
     const double e = rng.uniform(0.1, 2.0);
     const double fd = (energy_at<E, W>(r + h, e, c) - energy_at<E, W>(r - h, e, c)) / (2 * h);
-    const double analytic = pair::pair_terms<E, W>(r * r, e, c).force_over_r * r;
+    const double analytic = pair::pair_terms<E, W>(r * r, e, c.geometry, c).force_over_r * r;
     ASSERT_LT(scaled_error(analytic, fd), 1e-7) << "r = " << r << ", e = " << e;
     ++checked;
   }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/builtin_scenes.hpp"
+#include "core/scene/scene_builder.hpp"
 #include "core/scene/scene_reader.hpp"
 #include "scenes_dir.hpp"
 
@@ -267,16 +268,70 @@ hi = [10.0, 0.0, 10.0]
   EXPECT_EQ(d.message, "every edge of the box needs hi > lo");
 }
 
-TEST(SceneReaderErrors, SecondMaterial) {
+TEST(SceneReaderErrors, SecondMaterialWithOtherExponents) {
   const Diagnostic d = only_error(R"([[material]]
 name = "wax"
 [[material]]
 name = "steel"
+m = 3
+n = 6
 [[body]]
 )");
-  EXPECT_EQ(d.key, "material[1]");
-  EXPECT_EQ(d.line, 3);
-  EXPECT_EQ(d.message, "a scene has one material for now");
+  expect_at(d, "material[1].m", 5, 5);
+  EXPECT_EQ(d.message, "every material needs the first one's exponents m, n");
+}
+
+TEST(SceneReaderErrors, ConductivityTensorNotSymmetric) {
+  const Diagnostic d = only_error(R"([[material]]
+conductivity_tensor = [[1, 0.5, 0], [0, 1, 0], [0, 0, 1]]
+[[body]]
+)");
+  expect_at(d, "material[0].conductivity_tensor", 2, 23);
+  EXPECT_TRUE(contains(d.message, "symmetric")) << d.message;
+}
+
+TEST(SceneReaderErrors, ExpansionTooLarge) {
+  const Diagnostic d = only_error(R"([[material]]
+expansion = 0.1
+[[body]]
+)");
+  expect_at(d, "material[0].expansion", 2, 13);
+  EXPECT_TRUE(contains(d.message, "exceeds 0.5")) << d.message;
+}
+
+TEST(SceneReader, TwoMaterials) {
+  const scene::Scene s = scene::read_scene_text(R"([[material]]
+name = "wax"
+conductivity = 0.5
+[[material]]
+name = "steel"
+e_o = 4.0
+r_o = 1.2
+r_a = 1.2
+r_b = 2.0
+conductivity = 2.0
+specific_heat = 3.0
+expansion = 0.001
+[[body]]
+material = "wax"
+[[body]]
+material = "steel"
+origin = [10, 0, 0]
+)", "two.toml");
+  ASSERT_EQ(s.model.material_count(), 2u);
+  EXPECT_EQ(s.bodies[0].material_index, 0);
+  EXPECT_EQ(s.bodies[1].material_index, 1);
+  EXPECT_DOUBLE_EQ(s.model.material_at(1).e_o, 4.0);
+  EXPECT_TRUE(s.model.mixed_pairs());
+  const scene::Built built = scene::build_particles(s);
+  ASSERT_TRUE(built.store.has_conductivity());
+  ASSERT_TRUE(built.store.has_specific_heat());
+  for (std::size_t i = 0; i < built.store.size(); ++i) {
+    const bool steel = built.store.material[i] == 1;
+    EXPECT_EQ(built.store.conductivity[i], steel ? 2.0 : 0.5);
+    EXPECT_EQ(built.store.specific_heat[i], steel ? 3.0 : 1.0);
+    EXPECT_EQ(steel, built.store.x[i] >= 10.0);
+  }
 }
 
 TEST(SceneReaderErrors, BodyNamingAnotherMaterial) {

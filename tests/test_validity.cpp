@@ -22,33 +22,33 @@ TEST(GasBranch, NeverAttractsAndMatchesItsEnergyGradient) {
   for (int k = 0; k < 400; ++k) {
     const double r = rng.uniform(0.6, 1.8);
     const double e = rng.uniform(-3.0, -0.01);
-    const pair::PairTerms t = pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(r * r, e, c);
+    const pair::PairTerms t = pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(r * r, e, c.geometry, c);
     ASSERT_LE(t.force_over_r, 0.0) << "r = " << r << ", e = " << e;  // dU/dr <= 0: repulsive
     ASSERT_GE(t.energy, 0.0);
     if (std::abs(r - 1.0) < 1e-3) continue;  // U'' jumps where the cut sits
     const double h = 1e-6;
     const auto energy = [&](double x) {
-      return pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(x * x, e, c).energy;
+      return pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(x * x, e, c.geometry, c).energy;
     };
     const double fd = (energy(r + h) - energy(r - h)) / (2 * h);
     ASSERT_LT(scaled_error(t.force_over_r * r, fd), 1e-7) << "r = " << r;
   }
   // Beyond r_o the gas term is zero: no long-range repulsion.
-  EXPECT_EQ((pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(1.44, -1.0, c).energy), 0.0);
+  EXPECT_EQ((pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(1.44, -1.0, c.geometry, c).energy), 0.0);
 }
 
 TEST(GasBranch, ContinuousAcrossTheThreshold) {
   const pair::Constants c = pair::Constants::from(PairModel{});
   for (double r : {0.8, 0.95, 1.2}) {
     const auto at = [&](double e) {
-      return pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(r * r, e, c);
+      return pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::gas>(r * r, e, c.geometry, c);
     };
     EXPECT_NEAR(at(1e-9).energy, at(-1e-9).energy, 1e-8);
     EXPECT_NEAR(at(1e-9).force_over_r, at(-1e-9).force_over_r, 1e-7);
     EXPECT_NEAR(at(0.0).energy, 0.0, 1e-15);
   }
   // Clamp holds the pair at e = 0.
-  EXPECT_EQ((pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::clamp>(0.81, -2.0, c).force_over_r),
+  EXPECT_EQ((pair::thermoelastic_terms<Exponents::m2n4, WeightKind::cubic, Validity::clamp>(0.81, -2.0, c.geometry, c).force_over_r),
             0.0);
 }
 

@@ -18,6 +18,7 @@ enum class BodyShape { block, sphere, sheet, data };
 
 struct Body {
   std::string material;
+  std::int32_t material_index = 0;  // into PairModel::material_at
   BodyShape shape = BodyShape::block;
   LatticeKind lattice = LatticeKind::fcc;  // block and sphere: fcc or hcp; a sheet is hexagonal
   Vec3 origin = Vec3::Zero();              // block and sheet: the lattice's lower corner
@@ -62,7 +63,7 @@ struct Scene {
   std::string description;
   Units units;
   std::vector<std::string> material_names;
-  PairModel model;  // the scene's one material (several come with mixing rules)
+  PairModel model;  // every material, in material_names order (docs/model.md: mixing rules)
   std::vector<Body> bodies;
   std::optional<Box> box;  // absent: an open box around the bodies
   IntegratorSettings integrator;

@@ -19,13 +19,16 @@ LatticeSpec lattice_of(const Body& b) {
   return spec;
 }
 
-void add_body(ParticleStore& store, const Body& b, double r_o, double specific_heat) {
+// Appends body b's particles, of material b.material_index, spaced at its r_o.
+void add_body(ParticleStore& store, const Body& b, const Material& material) {
+  const double r_o = material.r_o;
+  const std::int32_t index = b.material_index;
   if (b.shape == BodyShape::data) {
     const io::LammpsData data = io::read_lammps_data(b.file);
     for (std::size_t i = 0; i < data.store.size(); ++i) {
       const double m = data.store.mass[i];
-      const double psi = b.temperature ? *b.temperature * specific_heat * m : b.psi;
-      store.add({data.store.position(i), data.store.velocity(i), m, psi, 0});
+      const double psi = b.temperature ? *b.temperature * material.specific_heat * m : b.psi;
+      store.add({data.store.position(i), data.store.velocity(i), m, psi, index});
     }
     return;
   }
@@ -42,7 +45,7 @@ void add_body(ParticleStore& store, const Body& b, double r_o, double specific_h
     add_lattice(block, spec);
     for (std::size_t i = 0; i < block.size(); ++i) {
       const Vec3 p = block.position(i);
-      if ((p - b.centre).norm() <= b.radius) store.add({p, b.velocity, b.mass, b.psi, 0});
+      if ((p - b.centre).norm() <= b.radius) store.add({p, b.velocity, b.mass, b.psi, index});
     }
     return;
   }
@@ -51,14 +54,32 @@ void add_body(ParticleStore& store, const Body& b, double r_o, double specific_h
   add_lattice(store, spec);
   for (std::size_t i = first; i < store.size(); ++i) {
     store.vx[i] = b.velocity[0], store.vy[i] = b.velocity[1], store.vz[i] = b.velocity[2];
+    store.material[i] = index;
   }
+}
+
+// Per-particle sigma_i and k_i columns exist only where materials differ in them.
+OptionalColumns columns_for(const PairModel& model) {
+  OptionalColumns c;
+  for (std::size_t k = 1; k < model.material_count(); ++k) {
+    c.specific_heat = c.specific_heat || model.material_at(k).specific_heat != model.material.specific_heat;
+    c.conductivity = c.conductivity || model.material_at(k).conductivity != model.material.conductivity;
+  }
+  return c;
 }
 
 }  // namespace
 
 Built build_particles(const Scene& scene) {
-  Built out;
-  for (const Body& b : scene.bodies) add_body(out.store, b, scene.model.material.r_o, scene.model.material.specific_heat);
+  Built out{ParticleStore(columns_for(scene.model)), Box()};
+  for (const Body& b : scene.bodies) {
+    add_body(out.store, b, scene.model.material_at(static_cast<std::size_t>(b.material_index)));
+  }
+  for (std::size_t i = 0; i < out.store.size(); ++i) {
+    const Material& m = scene.model.material_at(static_cast<std::size_t>(out.store.material[i]));
+    if (out.store.has_specific_heat()) out.store.specific_heat[i] = m.specific_heat;
+    if (out.store.has_conductivity()) out.store.conductivity[i] = m.conductivity;
+  }
   if (scene.box) {
     out.box = *scene.box;
   } else {
@@ -81,7 +102,7 @@ std::size_t count_particles(const Scene& scene) {
   for (const Body& b : scene.bodies) {
     if (b.shape == BodyShape::sphere || b.shape == BodyShape::data) {
       ParticleStore probe;
-      add_body(probe, b, scene.model.material.r_o, scene.model.material.specific_heat);
+      add_body(probe, b, scene.model.material_at(static_cast<std::size_t>(b.material_index)));
       total += probe.size();
     } else {
       LatticeSpec spec = lattice_of(b);

@@ -13,9 +13,50 @@ namespace {
 
 constexpr int kMaxCells = 4096;
 
-void read_material(TableReader t, Scene& s) {
-  Material& m = s.model.material;
-  s.material_names.push_back(t.text("name", "material"));
+HeatScaling read_scaling(TableReader& t) {
+  const std::string scaling = t.choice("heat_scaling", "seed", {"seed", "dimension", "symmetric"});
+  return scaling == "seed" ? HeatScaling::seed : scaling == "dimension" ? HeatScaling::dimension : HeatScaling::symmetric;
+}
+
+// K as three rows [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]], symmetric.
+std::optional<ConductivityTensor> read_tensor(TableReader& t) {
+  const auto rows = t.rows("conductivity_tensor", 3);
+  if (!rows) return std::nullopt;
+  const auto& r = *rows;
+  if (r.size() != 3) {
+    t.error("conductivity_tensor", "expected three rows of three numbers", "e.g. [[4, 0, 0], [0, 1, 0], [0, 0, 1]]");
+    return std::nullopt;
+  }
+  const double scale = std::abs(r[0][0]) + std::abs(r[1][1]) + std::abs(r[2][2]);
+  for (std::size_t a = 0; a < 3; ++a) {
+    for (std::size_t b = a + 1; b < 3; ++b) {
+      if (std::abs(r[a][b] - r[b][a]) > 1e-12 * scale) {
+        t.error("conductivity_tensor", "the tensor must be symmetric (row " + std::to_string(a + 1) + ", column " +
+                                           std::to_string(b + 1) + " differs from its mirror)");
+        return std::nullopt;
+      }
+    }
+  }
+  ConductivityTensor k{r[0][0], r[1][1], r[2][2], r[0][1], r[0][2], r[1][2]};
+  PairModel probe;
+  probe.material.conductivity_tensor = k;
+  try {
+    probe.validate();
+  } catch (const std::invalid_argument& e) {
+    t.error("conductivity_tensor", "the tensor must be positive semi-definite", "heat would flow uphill along some direction");
+    return std::nullopt;
+  }
+  return k;
+}
+
+// Material `index` of the scene: 0 is PairModel::material, the rest other_materials.
+void read_material(TableReader t, Scene& s, std::size_t index) {
+  Material m;
+  const std::string name = t.text("name", index == 0 ? "material" : "material " + std::to_string(index));
+  if (std::find(s.material_names.begin(), s.material_names.end(), name) != s.material_names.end()) {
+    t.error("name", "a material named \"" + name + "\" is already defined", "give each [[material]] its own name");
+  }
+  s.material_names.push_back(name);
   m.e_o = t.number("e_o", 1.0, Range::positive());
   m.r_o = t.number("r_o", 1.0, Range::positive());
   m.m = static_cast<int>(t.integer("m", 2, 1, 31));
@@ -31,21 +72,61 @@ void read_material(TableReader t, Scene& s) {
   m.r_c = t.number("r_c", m.r_b, Range::positive());
   m.specific_heat = t.number("specific_heat", 1.0, Range::positive());
   m.conductivity = t.number("conductivity", 1.0, Range::non_negative());
+  m.conductivity_tensor = read_tensor(t);
+  if (m.conductivity_tensor && t.has("conductivity")) {
+    t.error("conductivity_tensor", "give conductivity or conductivity_tensor, not both");
+  }
   const std::string validity = t.choice("validity", "error", {"error", "clamp", "gas"});
   m.validity = validity == "error" ? Validity::error : validity == "clamp" ? Validity::clamp : Validity::gas;
-  const std::string scaling = t.choice("heat_scaling", "seed", {"seed", "dimension", "symmetric"});
-  s.model.heat_scaling = scaling == "seed"        ? HeatScaling::seed
-                         : scaling == "dimension" ? HeatScaling::dimension
-                                                  : HeatScaling::symmetric;
+  m.expansion = t.number("expansion", 0.0);
+  if (std::abs(m.expansion) * m.h * m.e_o > 0.5) {
+    t.error("expansion", "|expansion| h e_o = " + std::to_string(std::abs(m.expansion) * m.h * m.e_o) + " exceeds 0.5",
+            "eq. 6.15 is linear in psi: keep r_o within a factor 1/2 of its value at psi = 0");
+  }
+  if (m.expansion != 0.0 && m.weight != WeightKind::cubic) {
+    t.error("expansion", "thermal expansion needs the cubic weight", "r_a and r_b scale with r_o");
+  }
+  const HeatScaling scaling = read_scaling(t);
+  const HeatWeight heat_weight =
+      t.choice("heat_weight", "full", {"full", "smooth"}) == "full" ? HeatWeight::full : HeatWeight::smooth;
+  if (index == 0) {
+    s.model.material = m;
+    s.model.heat_scaling = scaling;
+    s.model.heat_weight = heat_weight;
+  } else {
+    // What the kernel and the heat sum share must be one choice for the scene.
+    const Material& first = s.model.material;
+    if (m.m != first.m || m.n != first.n) t.error("m", "every material needs the first one's exponents m, n");
+    if (m.weight != first.weight) t.error("weight", "every material needs the first one's weight");
+    if (m.validity != first.validity) t.error("validity", "every material needs the first one's validity policy");
+    if (t.has("heat_scaling") && scaling != s.model.heat_scaling) {
+      t.error("heat_scaling", "the heat scaling is one for the scene", "set it on the first material only");
+    }
+    if (t.has("heat_weight") && heat_weight != s.model.heat_weight) {
+      t.error("heat_weight", "the heat weight is one for the scene", "set it on the first material only");
+    }
+    if (m.conductivity_tensor || first.conductivity_tensor) {
+      t.error("conductivity_tensor", "a conductivity tensor needs a scene of one material");
+    }
+    if (m.weight != WeightKind::cubic) t.error("weight", "several materials need the cubic weight", "r_a and r_b are mixed");
+    s.model.other_materials.push_back(m);
+  }
   t.finish();
 }
 
 void read_body(TableReader t, Scene& s, std::size_t index) {
   Body b;
-  b.material = t.text("material", s.material_names.empty() ? "material" : s.material_names.front());
-  if (!s.material_names.empty() && b.material != s.material_names.front()) {
-    t.error("material", "no material named \"" + b.material + "\"", "define it with [[material]] name = \"" + b.material + "\"");
+  b.material = t.text("material", s.material_names.front());
+  const auto named = std::find(s.material_names.begin(), s.material_names.end(), b.material);
+  if (named == s.material_names.end()) {
+    t.error("material", "no material named \"" + b.material + "\"",
+            closest_match(b.material, s.material_names).empty()
+                ? "define it with [[material]] name = \"" + b.material + "\""
+                : "did you mean \"" + closest_match(b.material, s.material_names) + "\"?");
+  } else {
+    b.material_index = static_cast<std::int32_t>(named - s.material_names.begin());
   }
+  const Material& mat = s.model.material_at(static_cast<std::size_t>(b.material_index));
   const std::string shape = t.choice("shape", "block", {"block", "sphere", "sheet", "data"});
   b.shape = shape == "block"    ? BodyShape::block
             : shape == "sphere" ? BodyShape::sphere
@@ -77,10 +158,10 @@ void read_body(TableReader t, Scene& s, std::size_t index) {
   const std::optional<double> psi = t.optional_number("psi");
   const std::optional<double> temperature = t.optional_number("temperature");
   if (psi && temperature) t.error("temperature", "give psi or temperature, not both");
-  b.psi = psi ? *psi : temperature ? *temperature * s.model.material.specific_heat * b.mass : 0.0;
+  b.psi = psi ? *psi : temperature ? *temperature * mat.specific_heat * b.mass : 0.0;
   if (b.shape == BodyShape::data) b.temperature = temperature;
-  const double limit = s.model.material.h * s.model.material.e_o;
-  if (b.psi >= limit && s.model.material.validity == Validity::error) {
+  const double limit = mat.h * mat.e_o;
+  if (b.psi >= limit && mat.validity == Validity::error) {
     t.error(psi ? "psi" : "temperature", "psi = " + std::to_string(b.psi) + " is at or above h e_o = " + std::to_string(limit),
             "the model holds for psi < h e_o (eq. 6.13): lower it, raise e_o or h, or set the material's validity to \"clamp\" or \"gas\"");
   }
@@ -224,15 +305,21 @@ Scene read(const toml::table& root, const std::string& file) {
     s.units.time = u->text("time", s.units.time);
     u->finish();
   }
-  const std::vector<TableReader> materials = top.tables("material");
-  if (materials.empty()) {
-    s.material_names.push_back("material");
-  } else {
-    read_material(materials.front(), s);
-    for (std::size_t k = 1; k < materials.size(); ++k) {
-      report.error(materials[k].where(""), "material[" + std::to_string(k) + "]",
-                   "a scene has one material for now", "several materials need mixing rules, which are not implemented yet");
+  std::vector<TableReader> materials = top.tables("material");
+  if (materials.empty()) s.material_names.push_back("material");
+  for (std::size_t k = 0; k < materials.size(); ++k) read_material(materials[k], s, k);
+  if (materials.size() > 1 && s.model.heat_scaling == HeatScaling::symmetric) {
+    materials.front().error("heat_scaling", "several materials are available with the seed and dimension scalings");
+  }
+  if (s.model.heat_weight == HeatWeight::smooth) {
+    TableReader& first = materials.front();
+    if (s.model.material.weight != WeightKind::cubic) first.error("heat_weight", "the smooth heat weight needs the cubic weight");
+    if (s.model.heat_scaling == HeatScaling::symmetric) {
+      first.error("heat_weight", "the smooth heat weight is available with the seed and dimension scalings");
     }
+  }
+  if (s.model.mixed_pairs() && s.model.heat_scaling == HeatScaling::symmetric && materials.size() == 1) {
+    materials.front().error("expansion", "thermal expansion is available with the seed and dimension scalings");
   }
   const std::vector<TableReader> bodies = top.tables("body");
   for (std::size_t k = 0; k < bodies.size(); ++k) read_body(bodies[k], s, k);
@@ -303,7 +390,7 @@ Scene read(const toml::table& root, const std::string& file) {
     n->finish();
   }
   if (auto o = top.table("output")) read_output(*o, s);
-  if (!s.integrator.mechanics && !(s.integrator.heat && s.model.material.conductivity > 0.0)) {
+  if (!s.integrator.mechanics && !(s.integrator.heat && s.model.conducts())) {
     top.error("run", "with mechanics off and no heat flow there is nothing to integrate",
               "set run.mechanics = true or give the material a conductivity");
   }

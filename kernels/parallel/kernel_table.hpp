@@ -1,12 +1,14 @@
 #pragma once
-// The parallel kernels by feature set. The table is split by the force and heat
-// bits across three translation units so their instantiations compile in parallel.
+// The parallel kernels by feature set. The table is split by the force, heat,
+// damping and validity fields across translation units so their instantiations
+// compile in parallel; within a slice, the extended fields pick one of twelve tables.
 
 #include "kernels/parallel/pair_kernel.hpp"
 
 namespace molten::parallel {
 
-using KernelFn = KernelResult (*)(const pair::Constants&, const Box&, const NeighbourList&, ParticleStore&);
+using KernelFn = KernelResult (*)(const pair::Constants&, const pair::MixingTable&, const Box&, const NeighbourList&,
+                                  ParticleStore&);
 
 // The kernel for a canonical feature set, or nullptr when none is instantiated.
 KernelFn find_kernel(KernelFeatures f);

@@ -23,7 +23,7 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
       dx -= Lx * std::nearbyint(dx * iLx);
       dy -= Ly * std::nearbyint(dy * iLy);
       dz -= Lz * std::nearbyint(dz * iLz);
-      members += dx * dx + dy * dy + dz * dz < c.cutoff2 ? 1.0 : 0.0;
+      members += dx * dx + dy * dy + dz * dz < c.geometry.cutoff2 ? 1.0 : 0.0;
     }
     n_nb[i] = members;
   }

@@ -24,9 +24,11 @@ namespace molten::parallel {
 
 // Writes fx, fy, fz (if F.force), heat_rate (if F.heat) and n_neighbours (unless
 // F.norm is symmetric, which reads n_neighbours from count_neighbours()).
-// Reads x, y, z, psi (if thermoelastic), theta (if heat) and v (if damping).
+// Reads x, y, z, psi (if thermoelastic or mixed), theta (if heat), v (if
+// damping), material (if mixed, indexing `mixing`) and conductivity (if per-particle k).
 template <KernelFeatures F>
-KernelResult pair_kernel(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
+KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
+                         const NeighbourList& list, ParticleStore& s);
 
 // n_i = |N_i| for every particle: the pass the symmetric heat norm needs first.
 void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);

@@ -1,6 +1,6 @@
 #pragma once
 // Definition of parallel::pair_kernel<F>; included only by the files that
-// instantiate it (pair_kernel.cpp).
+// instantiate it (the generated kernel_table_*.cpp).
 
 #include <array>
 #include <cmath>
@@ -13,14 +13,26 @@
 namespace molten::parallel {
 
 template <KernelFeatures F>
-KernelResult pair_kernel(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s) {
+KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
+                         const NeighbourList& list, ParticleStore& s) {
   static_assert(instantiable(F), "pair_kernel is instantiated for canonical feature sets only");
   constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
+  constexpr bool mixed = F.pairing == Pairing::mixed;
+  constexpr bool smooth = F.heat && F.heat_weight == HeatWeight::smooth;
+  constexpr bool per_particle_k = F.heat && F.conduction == Conduction::per_particle;
+  constexpr bool tensor_k = F.heat && F.conduction == Conduction::tensor;
+  // Membership and the smooth heat weight need the pair's lengths; mixed pairs
+  // read them (and the depth) from the table, scaled by expansion at their psi.
+  constexpr bool reads_psi = F.thermoelastic || mixed;
 
   const std::size_t n = s.size();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   const double* psi = s.psi.data();
   const double* theta = s.theta.data();
+  const double* k_col = s.conductivity.data();
+  const std::int32_t* material = s.material.data();
+  const pair::MixedCoefficients* table = mixing.pairs.data();
+  const std::size_t materials = mixing.materials;
   const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
   double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data();
   double* heat_rate = s.heat_rate.data();
@@ -28,6 +40,7 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
   const double Lx = box.image_length(0), Ly = box.image_length(1), Lz = box.image_length(2);
   const double iLx = box.inverse_image_length(0), iLy = box.inverse_image_length(1),
                iLz = box.inverse_image_length(2);
+  const double heat_factor = F.conduction == Conduction::uniform ? c.heat_factor : c.geometric_factor;
 
   const std::size_t blocks = (n + kEnergyBlock - 1) / kEnergyBlock;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
@@ -38,8 +51,10 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
     const std::size_t end = std::min(n, (b + 1) * kEnergyBlock);
     for (std::size_t i = b * kEnergyBlock; i < end; ++i) {
       const double xi = x[i], yi = y[i], zi = z[i];
-      const double psi_i = F.thermoelastic ? psi[i] : 0.0;
+      const double psi_i = reads_psi ? psi[i] : 0.0;
       const double theta_i = F.heat ? theta[i] : 0.0;
+      const double k_i = per_particle_k ? k_col[i] : 0.0;
+      const pair::MixedCoefficients* table_i = mixed ? table + static_cast<std::size_t>(material[i]) * materials : nullptr;
       const double vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
       const double n_i = symmetric ? n_nb[i] : 0.0;
       const std::uint32_t* row = list.row(i);
@@ -54,15 +69,20 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
         dy -= Ly * std::nearbyint(dy * iLy);
         dz -= Lz * std::nearbyint(dz * iLz);
         const double r2 = dx * dx + dy * dy + dz * dz;
-        const bool inside = r2 < c.cutoff2;
-        members += inside ? 1.0 : 0.0;
+        pair::PairCoefficients pc{c.two_h_e_o, c.inv_2h, c.geometry};
+        if constexpr (mixed) pc = pair::coefficients_at(table_i[material[j]], psi_i, psi[j]);
+        const bool inside = r2 < pc.geometry.cutoff2;
+        double weight = 1.0;  // of the heat term and of n_i
+        if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2), pc.geometry).w;
+        members += inside ? weight : 0.0;
         if constexpr (F.force) {
-          const double e = F.thermoelastic ? pair::depth(psi_i, psi[j], c) : c.e_o;
-          const pair::PairTerms t = pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, c);
+          const double e = reads_psi ? pair::depth(psi_i, psi[j], pc.two_h_e_o, pc.inv_2h) : c.e_o;
+          const pair::PairTerms t =
+              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, pc.geometry, c);
           double f_over_r = t.force_over_r;
           if constexpr (F.damping) {
             const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
-            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, c);
+            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, pc.geometry, c);
           }
           const double fr = inside ? f_over_r : 0.0;
           fxi += fr * dx;
@@ -71,8 +91,10 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
           if constexpr (F.energy) energy_i += inside ? 0.5 * t.energy : 0.0;
         }
         if constexpr (F.heat) {
-          double g = pair::heat_term(theta_i, theta[j], r2);
+          double g = weight * pair::heat_term(theta_i, theta[j], r2);
           if constexpr (symmetric) g *= pair::symmetric_scale(n_i, n_nb[j]);
+          if constexpr (per_particle_k) g *= pair::harmonic_mean(k_i, k_col[j]);
+          if constexpr (tensor_k) g *= c.tensor.along(dx, dy, dz) / r2;
           heat += inside ? g : 0.0;
         }
       }
@@ -83,9 +105,9 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
       }
       if constexpr (F.heat) {
         if constexpr (symmetric) {
-          heat_rate[i] = c.heat_factor * heat;
+          heat_rate[i] = heat_factor * heat;
         } else {
-          heat_rate[i] = members > 0.0 ? c.heat_factor * heat / members : 0.0;
+          heat_rate[i] = members > 0.0 ? heat_factor * heat / members : 0.0;
         }
       }
       if constexpr (!symmetric) n_nb[i] = members;
@@ -103,9 +125,9 @@ KernelResult pair_kernel(const pair::Constants& c, const Box& box, const Neighbo
 
 namespace molten::parallel {
 
-template <bool Force, bool Heat, bool Damping, Validity V, std::uint32_t I>
+template <bool Force, bool Heat, bool Damping, Validity V, KernelFeatures X, std::uint32_t I>
 constexpr KernelFn table_entry() {
-  constexpr KernelFeatures f = features_from_index(I);
+  constexpr KernelFeatures f = features_from_index(I, X);
   if constexpr (f.force == Force && f.heat == Heat && f.damping == Damping && f.validity == V && instantiable(f)) {
     return &pair_kernel<f>;
   } else {
@@ -113,17 +135,50 @@ constexpr KernelFn table_entry() {
   }
 }
 
-// The slice of the dispatch table whose kernels have these force, heat, damping and validity values.
-template <bool Force, bool Heat, bool Damping, Validity V, std::uint32_t... I>
+// The slice of the dispatch table whose kernels have these force, heat,
+// damping and validity values and the extended fields of X.
+template <bool Force, bool Heat, bool Damping, Validity V, KernelFeatures X, std::uint32_t... I>
 constexpr std::array<KernelFn, sizeof...(I)> table_slice(std::integer_sequence<std::uint32_t, I...>) {
-  return {table_entry<Force, Heat, Damping, V, I>()...};
+  return {table_entry<Force, Heat, Damping, V, X, I>()...};
+}
+
+template <bool Force, bool Heat, bool Damping, Validity V, KernelFeatures X>
+KernelFn find_in_table(KernelFeatures f) {
+  static constexpr auto table =
+      table_slice<Force, Heat, Damping, V, X>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
+  return table[feature_index(f)];
+}
+
+constexpr KernelFeatures extended_fields(Pairing p, Conduction c, HeatWeight w) {
+  KernelFeatures x;
+  x.pairing = p;
+  x.conduction = c;
+  x.heat_weight = w;
+  return x;
+}
+
+template <bool Force, bool Heat, bool Damping, Validity V, Pairing P, Conduction C>
+KernelFn by_heat_weight(KernelFeatures f) {
+  if (f.heat_weight == HeatWeight::smooth) {
+    return find_in_table<Force, Heat, Damping, V, extended_fields(P, C, HeatWeight::smooth)>(f);
+  }
+  return find_in_table<Force, Heat, Damping, V, extended_fields(P, C, HeatWeight::full)>(f);
+}
+
+template <bool Force, bool Heat, bool Damping, Validity V, Pairing P>
+KernelFn by_conduction(KernelFeatures f) {
+  switch (f.conduction) {
+    case Conduction::uniform: return by_heat_weight<Force, Heat, Damping, V, P, Conduction::uniform>(f);
+    case Conduction::per_particle: return by_heat_weight<Force, Heat, Damping, V, P, Conduction::per_particle>(f);
+    case Conduction::tensor: return by_heat_weight<Force, Heat, Damping, V, P, Conduction::tensor>(f);
+  }
+  return nullptr;
 }
 
 template <bool Force, bool Heat, bool Damping, Validity V>
 KernelFn find_in_slice(KernelFeatures f) {
-  static constexpr auto table =
-      table_slice<Force, Heat, Damping, V>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
-  return table[feature_index(f)];
+  if (f.pairing == Pairing::mixed) return by_conduction<Force, Heat, Damping, V, Pairing::mixed>(f);
+  return by_conduction<Force, Heat, Damping, V, Pairing::uniform>(f);
 }
 
 }  // namespace molten::parallel
