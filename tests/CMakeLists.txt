@@ -22,3 +22,4 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_
 molten_add_test(test_analysis SOURCES test_analysis.cpp)
 molten_add_test(test_validity SOURCES test_validity.cpp)
 molten_add_test(test_extended_physics SOURCES test_extended_physics.cpp THREADS ${MOLTEN_TEST_THREADS})
+molten_add_test(test_model_physics SOURCES test_model_physics.cpp THREADS 1)

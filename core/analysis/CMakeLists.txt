@@ -2,6 +2,7 @@
 target_sources(molten_core PRIVATE
   bonds.cpp
   continuum_check.cpp
+  heat_noise.cpp
   grid.cpp
   spectral_heat.cpp
   structure_factor.cpp)
@@ -10,3 +11,7 @@ target_link_libraries(molten_core PUBLIC PkgConfig::FFTW3)
 # The convergence study behind docs/continuum-checks.md.
 add_executable(molten_heat_study heat_study.cpp)
 target_link_libraries(molten_heat_study PRIVATE molten::core molten::flags)
+
+# The heat-sum noise table of docs/model.md.
+add_executable(molten_heat_noise heat_noise_study.cpp)
+target_link_libraries(molten_heat_noise PRIVATE molten::core molten::flags)
