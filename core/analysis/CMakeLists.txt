@@ -15,3 +15,7 @@ target_link_libraries(molten_heat_study PRIVATE molten::core molten::flags)
 # The heat-sum noise table of docs/model.md.
 add_executable(molten_heat_noise heat_noise_study.cpp)
 target_link_libraries(molten_heat_noise PRIVATE molten::core molten::flags)
+
+# The data behind docs/model.md's figures (docs/figures/make_figures.py plots them).
+add_executable(molten_figure_data figure_data.cpp)
+target_link_libraries(molten_figure_data PRIVATE molten::core molten::flags)
