@@ -1,6 +1,7 @@
 #include "simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "kernels/reference/pair_kernel.hpp"
@@ -30,6 +31,7 @@ Simulation::Simulation(ParticleStore store, Box box, PairModel model, Integrator
                  std::move(environment)) {
   check_validity(0);
   list_.build(store_, box_);
+  check_separations();
   evaluate(features_);
   check_finite();
 }
@@ -166,6 +168,26 @@ void Simulation::check_validity(long step) const {
     if (psi[i] >= limit[material[i]] && i < first) first = i;
   }
   if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], limits[material[first]]);
+}
+
+void Simulation::check_separations() const {
+  // The m-n repulsion grows as r^-n: at 1e-6 r_o a pair's force is finite but
+  // about 1e24 e_o / r_o, and at r = 0 it is undefined, so such a start would
+  // blow up in its first step. Refuse it here, naming the pair.
+  const double r_o = kernel_.model().material.r_o;
+  const double limit2 = kMinStartSeparation * kMinStartSeparation * r_o * r_o;
+  for (std::size_t i = 0; i < store_.size(); ++i) {
+    for (std::uint32_t k = 0; k < list_.count(i); ++k) {
+      const std::uint32_t j = list_.neighbour(i, k);
+      const double r2 = box_.minimum_image(store_.position(j) - store_.position(i)).squaredNorm();
+      if (j > i && r2 < limit2) {
+        throw std::invalid_argument("particles id " + std::to_string(store_.id[i]) + " and id " +
+                                    std::to_string(store_.id[j]) + " start " + std::to_string(std::sqrt(r2)) +
+                                    " apart, closer than " + std::to_string(kMinStartSeparation) +
+                                    " r_o: the pair force is singular there; separate or remove them");
+      }
+    }
+  }
 }
 
 void Simulation::check_finite() const {

@@ -67,6 +67,10 @@ struct RunState {
   std::vector<double> source_power;               // ledger entries' power at the current state
 };
 
+// A start with two particles closer than this (in r_o) is refused: the m-n
+// repulsion is singular at r = 0 and about 1e4 e_o at 0.1 r_o (m = 2, n = 4).
+inline constexpr double kMinStartSeparation = 0.1;
+
 class NonFiniteError : public std::runtime_error {
  public:
   NonFiniteError(long step, const NonFinite& what);
@@ -118,6 +122,7 @@ class Simulation {
              NeighbourSettings neighbours, Path path, Environment environment);
   void evaluate(KernelFeatures features);  // runs the path's kernel at the current state
   void check_finite() const;
+  void check_separations() const;  // no pair of the initial state closer than kMinStartSeparation r_o
   void check_validity(long step) const;  // the `error` policy's psi < h e_o
 
   ParticleStore store_;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "core/simulation.hpp"
 #include "systems.hpp"
 
@@ -9,20 +12,25 @@ namespace molten {
 namespace {
 
 TEST(Integrator, NonFiniteStateStopsNamingStepParticleAndQuantity) {
-  // Two coincident particles: r = 0 gives a non-finite force on exactly those two.
+  // A non-finite velocity on particle 40: through the bond dashpots it makes
+  // the forces of its neighbours non-finite too. The check names the first
+  // particle (in storage order) with any non-finite value.
   testing::System s = testing::fcc_system(5, true, 1.0, 0.05, 3, 0.1);
-  s.store.x[40] = s.store.x[41];
-  s.store.y[40] = s.store.y[41];
-  s.store.z[40] = s.store.z[41];
+  s.store.vx[40] = std::numeric_limits<double>::quiet_NaN();
+  PairModel damped;
+  damped.pair_damping = 0.5;
   try {
-    Simulation sim(s.store, s.box, PairModel{}, IntegratorSettings{});
+    Simulation sim(s.store, s.box, damped, IntegratorSettings{});
     sim.run(10);
     FAIL() << "the run should have stopped";
   } catch (const NonFiniteError& e) {
     const std::string what = e.what();
     EXPECT_EQ(e.step, 0) << "detected in the initial evaluation, before any step";
-    EXPECT_TRUE(e.where.id == 40 || e.where.id == 41) << what;
-    EXPECT_EQ(e.where.quantity.rfind("force", 0), 0u) << what;
+    if (e.where.id == 40) {
+      EXPECT_EQ(e.where.quantity, "velocity x") << what;
+    } else {
+      EXPECT_EQ(e.where.quantity.rfind("force", 0), 0u) << what;
+    }
     EXPECT_NE(what.find("particle id " + std::to_string(e.where.id)), std::string::npos) << what;
     EXPECT_NE(what.find("at step 0"), std::string::npos) << what;
     EXPECT_FALSE(std::isfinite(e.where.value));
