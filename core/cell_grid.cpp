@@ -28,14 +28,17 @@ void CellGrid::build(const double* x, const double* y, const double* z, std::siz
     lo[a] = mn;
     hi[a] = mx;
   }
-  for (int a = 0; a < 3; ++a) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (!std::isfinite(pos[a][i])) {
-        const ParticleId who = ids != nullptr ? ids[i] : static_cast<ParticleId>(i);
-        throw std::runtime_error("cell grid: particle id " + std::to_string(who) + " has a non-finite " + "xyz"[a] +
-                                 " coordinate");
-      }
-    }
+  // The first non-finite coordinate, in particle order, whatever the thread count.
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(z[i]))) bad = std::min(bad, i);
+  }
+  if (bad < n) {
+    const int a = !std::isfinite(x[bad]) ? 0 : !std::isfinite(y[bad]) ? 1 : 2;
+    const ParticleId who = ids != nullptr ? ids[bad] : static_cast<ParticleId>(bad);
+    throw std::runtime_error("cell grid: particle id " + std::to_string(who) + " has a non-finite " + "xyz"[a] +
+                             " coordinate");
   }
 
   // Widen cells until the grid fits the O(N) cap.
@@ -57,7 +60,7 @@ void CellGrid::build(const double* x, const double* y, const double* z, std::siz
 
   const std::size_t ncell = static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2];
   cell_of_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t c = 0;
     for (int a = 2; a >= 0; --a) {
@@ -65,8 +68,9 @@ void CellGrid::build(const double* x, const double* y, const double* z, std::siz
       c = c * dims_[a] + static_cast<std::size_t>(std::clamp(k, 0L, static_cast<long>(dims_[a] - 1)));
     }
     cell_of_[i] = static_cast<std::uint32_t>(c);
-    ++cell_start_[c + 1];
   }
+  cell_start_.assign(ncell + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
   // Counting sort, stable: each cell lists its particles in ascending index order.
   order_.resize(n);

@@ -33,6 +33,8 @@ class CellGrid {
   [[nodiscard]] const std::uint32_t* end(std::uint32_t c) const { return order_.data() + cell_start_[c + 1]; }
   // All particles sorted by cell (the order spatial reordering applies).
   [[nodiscard]] const std::vector<std::uint32_t>& cell_order() const { return order_; }
+  // Where cell c's particles start in cell_order(); cell_start(c + 1) is where they end.
+  [[nodiscard]] std::size_t cell_start(std::uint32_t c) const { return cell_start_[c]; }
 
   // The distinct cells adjacent to c (c included), written to out; returns how many.
   // Periodic axes wrap; with fewer than 3 cells along an axis duplicates are removed.

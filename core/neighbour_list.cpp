@@ -1,6 +1,15 @@
 #include "neighbour_list.hpp"
 
+#include <omp.h>
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -45,6 +54,7 @@ void NeighbourList::build(ParticleStore& store, const Box& box) {
   for (int a = 0; a < 3; ++a) {
     if (!box.periodic(a)) continue;
     double* c = a == 0 ? store.x.data() : a == 1 ? store.y.data() : store.z.data();
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) c[i] = box.wrap(c[i], a);
   }
 
@@ -73,44 +83,179 @@ void NeighbourList::restore(const ParticleStore& store, const Box& box, std::vec
   builds_ = builds;
 }
 
+namespace {
+
+// Particles per block of the list build: the unit of dynamic scheduling, small
+// enough to balance clustered systems, large enough that a block's rows fill
+// whole pages of its thread's buffer.
+constexpr std::size_t kBlock = 512;
+// Candidates whose distances are computed in one vectorised pass: one bit each.
+constexpr std::size_t kTile = 64;
+
+// Uninitialised memory for one build, on transparent huge pages where the
+// kernel offers them: the build's scratch is fresh memory every time, and
+// faulting in a fresh 4 KiB page took 59 us on the benchmark VM, a 2 MiB page
+// 50 times less per byte (docs/performance.md).
+struct FreeDeleter {
+  void operator()(void* p) const { std::free(p); }
+};
+template <class T>
+using Scratch = std::unique_ptr<T[], FreeDeleter>;
+
+template <class T>
+Scratch<T> scratch(std::size_t n) {
+  constexpr std::size_t kHugePage = std::size_t{2} << 20;
+  const std::size_t bytes = (std::max<std::size_t>(n * sizeof(T), 1) + kHugePage - 1) / kHugePage * kHugePage;
+  void* p = std::aligned_alloc(kHugePage, bytes);
+  if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without huge pages the build is only slower
+#endif
+  return Scratch<T>(static_cast<T*>(p));
+}
+
+// One thread's rows, appended block after block. Grows without
+// value-initialisation: the scan writes every candidate and keeps the ones in range.
+class RowBuffer {
+ public:
+  // Room for `extra` more entries past size().
+  std::uint32_t* reserve_tail(std::size_t extra) {
+    if (size_ + extra > capacity_) {
+      const std::size_t capacity = std::max(2 * capacity_, size_ + extra);
+      Scratch<std::uint32_t> fresh = scratch<std::uint32_t>(capacity);
+      std::copy_n(data_.get(), size_, fresh.get());
+      data_ = std::move(fresh);
+      capacity_ = capacity;
+    }
+    return data_.get() + size_;
+  }
+  void advance(std::size_t count) { size_ += count; }
+  [[nodiscard]] std::size_t size() const { return size_; }
+  [[nodiscard]] const std::uint32_t* data() const { return data_.get(); }
+
+ private:
+  Scratch<std::uint32_t> data_;
+  std::size_t size_ = 0;
+  std::size_t capacity_ = 0;
+};
+
+}  // namespace
+
 void NeighbourList::build_lists(const double* x, const double* y, const double* z, std::size_t n,
                                 const ParticleId* ids, const Box& box) {
   grid_.build(x, y, z, n, ids, box, range());
   const double range2 = range() * range();
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
+  const std::uint32_t* order = grid_.cell_order().data();
 
-  // Visits i's candidates in stencil order, ascending index within a cell; the
-  // same order in the counting and the filling pass.
-  auto scan = [&](std::size_t i, auto&& emit) {
-    std::array<std::uint32_t, 27> cells;
-    const int nc = grid_.stencil(grid_.cell_of(i), cells);
-    for (int s = 0; s < nc; ++s) {
-      for (const std::uint32_t* p = grid_.begin(cells[s]); p != grid_.end(cells[s]); ++p) {
-        const std::uint32_t j = *p;
-        if (j == i) continue;
-        double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
-        dx -= L[0] * std::nearbyint(dx * iL[0]);
-        dy -= L[1] * std::nearbyint(dy * iL[1]);
-        dz -= L[2] * std::nearbyint(dz * iL[2]);
-        if (dx * dx + dy * dy + dz * dz < range2) emit(j);
-      }
-    }
-  };
-
-  offsets_.assign(n + 1, 0);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t c = 0;
-    scan(i, [&c](std::uint32_t) { ++c; });
-    offsets_[i + 1] = c;
+  // Coordinates in cell order: a cell's candidates are contiguous, so their
+  // distances are computed with unit-stride SIMD loads instead of gathers.
+  const Scratch<double> sx = scratch<double>(n), sy = scratch<double>(n), sz = scratch<double>(n);
+  double *px = sx.get(), *py = sy.get(), *pz = sz.get();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    px[k] = x[order[k]];
+    py[k] = y[order[k]];
+    pz[k] = z[order[k]];
   }
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] += offsets_[i];
-  indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(dynamic, 256)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t* out = indices_.data() + offsets_[i];
-    scan(i, [&out](std::uint32_t j) { *out++ = j; });
+
+  // One scan. Each row lists i's candidates in stencil order, ascending index
+  // within a cell (the order the cell-ordered arrays hold them in), so a row
+  // depends only on the positions, never on the blocks or the threads. Rows go
+  // to per-thread buffers; counts to offsets_[i + 1].
+  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  // Sized from the last build's list so that a rebuild seldom regrows them.
+  std::vector<RowBuffer> buffers(static_cast<std::size_t>(omp_get_max_threads()));
+  for (RowBuffer& rows : buffers) rows.reserve_tail(indices_.size() / buffers.size() + indices_.size() / 16);
+  std::vector<int> block_thread(blocks);
+  std::vector<std::size_t> block_start(blocks), block_base(blocks + 1, 0);
+  offsets_.assign(n + 1, 0);
+#pragma omp parallel
+  {
+    RowBuffer& rows = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    // i's candidates as ranges of the cell-ordered arrays: adjacent cells of the
+    // sorted stencil merge into one range (a row of the grid is three cells).
+    std::array<std::uint32_t, 27> cells;
+    std::array<std::size_t, 2 * 27> ranges;
+    int nranges = 0;
+    std::size_t candidates = 0;
+    std::uint32_t ranges_cell = UINT32_MAX;
+#pragma omp for schedule(dynamic, 1)
+    for (std::size_t b = 0; b < blocks; ++b) {
+      block_thread[b] = omp_get_thread_num();
+      block_start[b] = rows.size();
+      const std::size_t last = std::min(n, (b + 1) * kBlock);
+      for (std::size_t i = b * kBlock; i < last; ++i) {
+        const std::uint32_t c = grid_.cell_of(i);
+        if (c != ranges_cell) {  // neighbours in the store are mostly in the same cell
+          const int nc = grid_.stencil(c, cells);
+          nranges = 0;
+          candidates = 0;
+          for (int s = 0; s < nc; ++s) {
+            const std::size_t lo = grid_.cell_start(cells[s]), hi = grid_.cell_start(cells[s] + 1);
+            if (nranges > 0 && ranges[2 * nranges - 1] == lo) {
+              ranges[2 * nranges - 1] = hi;
+            } else {
+              ranges[2 * nranges] = lo;
+              ranges[2 * nranges + 1] = hi;
+              ++nranges;
+            }
+            candidates += hi - lo;
+          }
+          ranges_cell = c;
+        }
+        const double xi = x[i], yi = y[i], zi = z[i];
+        std::uint32_t* out = rows.reserve_tail(candidates);
+        std::size_t count = 0;
+        for (int r = 0; r < nranges; ++r) {
+          for (std::size_t k0 = ranges[2 * r]; k0 < ranges[2 * r + 1]; k0 += kTile) {
+            const std::size_t m = std::min(kTile, ranges[2 * r + 1] - k0);
+            const double *cx = px + k0, *cy = py + k0, *cz = pz + k0;
+            const std::uint32_t* cj = order + k0;
+            // Bit t says candidate t is kept: computed in SIMD, then only the
+            // kept ones (about one in seven) are visited.
+            std::uint64_t kept = 0;
+#pragma omp simd reduction(| : kept)
+            for (std::size_t t = 0; t < m; ++t) {
+              double dx = cx[t] - xi, dy = cy[t] - yi, dz = cz[t] - zi;
+              dx -= L[0] * std::nearbyint(dx * iL[0]);
+              dy -= L[1] * std::nearbyint(dy * iL[1]);
+              dz -= L[2] * std::nearbyint(dz * iL[2]);
+              const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (cj[t] != i);
+              kept |= static_cast<std::uint64_t>(in_range) << t;
+            }
+            for (; kept != 0; kept &= kept - 1) out[count++] = cj[std::countr_zero(kept)];
+          }
+        }
+        rows.advance(count);
+        offsets_[i + 1] = count;
+      }
+      block_base[b + 1] = rows.size() - block_start[b];
+    }
+  }
+  for (std::size_t b = 0; b < blocks; ++b) block_base[b + 1] += block_base[b];
+  const std::size_t total = block_base[blocks];
+
+  // Exact storage, reused while it fits with at most 1/16 unused (std::vector's
+  // own growth doubled it at the first growth). A list that outgrew its storage
+  // gets 1/32 headroom, so that a slowly growing list reallocates rarely.
+  const std::size_t capacity = indices_.capacity();
+  if (total > capacity || capacity - total > total / 16) {
+    std::vector<std::uint32_t>().swap(indices_);  // the old rows go before the new ones come
+    indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0));
+  }
+  indices_.resize(total);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t last = std::min(n, (b + 1) * kBlock);
+    std::size_t offset = block_base[b];
+    for (std::size_t i = b * kBlock; i < last; ++i) {
+      offset += offsets_[i + 1];
+      offsets_[i + 1] = offset;
+    }
+    const RowBuffer& rows = buffers[static_cast<std::size_t>(block_thread[b])];
+    std::copy_n(rows.data() + block_start[b], block_base[b + 1] - block_base[b], indices_.data() + block_base[b]);
   }
 }
 

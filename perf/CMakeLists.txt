@@ -1,5 +1,9 @@
 # molten_bench: the Google Benchmark suite (docs/performance.md; run it with
-# perf/run_benchmarks.sh, which builds the release preset and summarises the JSON).
+# perf/run_benchmarks.sh, or perf/record.sh for regression tracking).
 file(GLOB MOLTEN_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(molten_bench ${MOLTEN_BENCH_SOURCES})
 target_link_libraries(molten_bench PRIVATE molten::core benchmark::benchmark molten::flags)
+
+# molten_workload: the standard workload as a LAMMPS data file (perf/lammps_side_by_side.sh).
+add_executable(molten_workload tools/write_workload.cpp workload.cpp)
+target_link_libraries(molten_workload PRIVATE molten::core molten::flags)

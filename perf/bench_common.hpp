@@ -16,6 +16,7 @@ struct Options {
   int max_threads = 1;                // omp_get_max_threads() at start-up
   long steps = 200;                   // whole-step benchmark: steps timed per run (fixed, see bench_step.cpp)
   bool step_2m = false;               // also the whole step at 2M (about 3 minutes)
+  bool step_force = false;            // also the whole step with heat off (step/verlet)
   bool per_benchmark_min_time = true; // false when --benchmark_min_time is given (it must win)
   bool per_benchmark_repetitions = true;  // false when --benchmark_repetitions is given
 };

@@ -2,6 +2,9 @@
 // Verlet, dt 0.005, heat on (the fused force + heat kernel each step), with the
 // neighbour-list upkeep (displacement check every step, rebuild once a particle
 // moved skin/2, spatial sort every 10th build) amortised over the steps timed.
+//   step/verlet_heat  the step as scenes run it
+//   step/verlet       heat off (psi frozen, force-only kernel): the work LAMMPS does,
+//                     for perf/lammps_side_by_side.sh; only with --molten_step_force
 //
 // The standard workload is not in equilibrium: with r_b = sqrt(3) r_o the FCC
 // lattice collapses (docs/performance.md, "Whole step"), so the list grows and
@@ -19,13 +22,13 @@
 namespace molten::perf {
 namespace {
 
-void whole_step(benchmark::State& state, int cells, int threads) {
+void whole_step(benchmark::State& state, int cells, int threads, bool heat) {
   const ScopedThreads guard(threads);
   const Workload& w = standard_workload(cells);
   IntegratorSettings integrator;
   integrator.scheme = Scheme::velocity_verlet;
   integrator.dt = 0.005;
-  integrator.heat = true;
+  integrator.heat = heat;
   Simulation sim(w.store, w.box, w.model, integrator, w.neighbours, Path::parallel);
   const long builds_before = sim.neighbours().builds();
   for (auto _ : state) {
@@ -47,11 +50,15 @@ void whole_step(benchmark::State& state, int cells, int threads) {
 void register_step_benchmarks(const Options& options) {
   for (const int cells : options.sizes) {
     if (cells >= kCells2M && !options.step_2m) continue;
-    for (const int threads : options.threads) {
-      const std::string name = "step/verlet_heat/" + size_tag(cells) + "/" + thread_tag(threads);
-      auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads);
-      configure(b, options, 0.0);
-      b->Iterations(options.steps);
+    for (const bool heat : {true, false}) {
+      if (!heat && !options.step_force) continue;
+      for (const int threads : options.threads) {
+        const std::string name =
+            std::string(heat ? "step/verlet_heat/" : "step/verlet/") + size_tag(cells) + "/" + thread_tag(threads);
+        auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads, heat);
+        configure(b, options, 0.0);
+        b->Iterations(options.steps);
+      }
     }
   }
 }

@@ -5,6 +5,7 @@
 //   --molten_threads=1,2        OpenMP thread counts (default: 1 and omp_get_max_threads())
 //   --molten_steps=200          steps per whole-step measurement
 //   --molten_step_2m            also the whole step at 2M (not run by default: minutes)
+//   --molten_step_force         also the whole step with heat off (step/verlet: LAMMPS' work)
 // --benchmark_min_time and --benchmark_repetitions on the command line replace
 // the per-benchmark MinTime and Repetitions set here.
 
@@ -65,6 +66,8 @@ Options parse_options(int& argc, char** argv) {
       o.steps = std::stol(a + std::strlen("--molten_steps="));
     } else if (std::string_view(a) == "--molten_step_2m") {
       o.step_2m = true;
+    } else if (std::string_view(a) == "--molten_step_force") {
+      o.step_force = true;
     } else {
       if (starts_with(a, "--benchmark_min_time")) o.per_benchmark_min_time = false;
       if (starts_with(a, "--benchmark_repetitions")) o.per_benchmark_repetitions = false;

@@ -2,6 +2,7 @@
 // reference path, on configurations chosen to break a cell list.
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -142,6 +143,52 @@ TEST(NeighbourList, ReorderingFollowsCellsAndKeepsIds) {
     EXPECT_EQ(s.store.psi[i], before.psi[k]);
   }
   expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
+}
+
+TEST(NeighbourList, ListsAreBitwiseIndependentOfTheThreadCount) {
+  // Clustered and periodic, so blocks of the build differ in cost and threads
+  // take them in a different order on every run.
+  System s = testing::fcc_system(7, true, 1.0, 0.3);
+  for (std::size_t i = 0; i < s.store.size(); i += 3) s.store.x[i] *= 0.5;
+  const int saved = omp_get_max_threads();
+  std::vector<NeighbourList> lists;
+  for (const int threads : {1, 2, 3, 4}) {
+    omp_set_num_threads(threads);
+    ParticleStore store = s.store;
+    lists.emplace_back(std::sqrt(3.0), NeighbourSettings{0.2, 1});
+    lists.back().build(store, s.box);
+  }
+  omp_set_num_threads(saved);
+  const NeighbourList& one = lists.front();
+  for (const NeighbourList& other : lists) {
+    ASSERT_EQ(other.size(), one.size());
+    ASSERT_EQ(other.pair_entries(), one.pair_entries());
+    for (std::size_t i = 0; i < one.size(); ++i) {
+      ASSERT_TRUE(std::equal(one.row(i), one.row(i) + one.count(i), other.row(i), other.row(i) + other.count(i)))
+          << "row " << i;
+    }
+  }
+}
+
+TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
+  // Grows by a third (the cloud contracts), then shrinks back: after either
+  // rebuild the list holds at most 1/16 more index storage than a fresh one.
+  System s = testing::random_cloud(3000, 14.0);
+  NeighbourList list(std::sqrt(3.0), {0.2, 0});
+  list.build(s.store, s.box);
+  const ParticleStore sparse = s.store;
+  for (const double scale : {0.9, 1.0}) {
+    for (std::size_t i = 0; i < s.store.size(); ++i) {
+      s.store.x[i] = 7.0 + scale * (sparse.x[i] - 7.0);
+      s.store.y[i] = 7.0 + scale * (sparse.y[i] - 7.0);
+      s.store.z[i] = 7.0 + scale * (sparse.z[i] - 7.0);
+    }
+    list.build(s.store, s.box);
+    NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
+    fresh.build(s.store, s.box);
+    ASSERT_EQ(list.pair_entries(), fresh.pair_entries());
+    EXPECT_LE(list.bytes(), fresh.bytes() + fresh.pair_entries() * sizeof(std::uint32_t) / 16) << "scale " << scale;
+  }
 }
 
 }  // namespace
