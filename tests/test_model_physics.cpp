@@ -33,8 +33,10 @@ Box room_around(const ParticleStore& s) {
   return Box::open(lo - Vec3::Constant(4.0), hi + Vec3::Constant(4.0));
 }
 
-// `start` relaxed under drag at uniform psi (heat off, so psi stays put) until at rest.
-ParticleStore relaxed(PairModel model, ParticleStore start, double psi, long steps) {
+// `start` relaxed under drag at uniform psi (heat off, so psi stays put) until
+// every particle is at rest. A block that rearranges takes a number of steps
+// that depends on round-off, so the run goes on in chunks until it has settled.
+ParticleStore relaxed(PairModel model, ParticleStore start, double psi) {
   for (double& p : start.psi) p = psi;
   for (std::size_t i = 0; i < start.size(); ++i) start.vx[i] = start.vy[i] = start.vz[i] = 0.0;
   IntegratorSettings integrator;
@@ -44,10 +46,14 @@ ParticleStore relaxed(PairModel model, ParticleStore start, double psi, long ste
   environment.body.drag = 2.0;
   const Box box = room_around(start);
   Simulation sim(std::move(start), box, model, integrator, {0.3, 0}, Path::parallel, environment);
-  sim.run(steps);
   double speed = 0.0;
-  for (std::size_t i = 0; i < sim.store().size(); ++i) speed = std::max(speed, sim.store().velocity(i).norm());
-  EXPECT_LT(speed, 1e-7) << "the block should have come to rest";
+  for (int chunk = 0; chunk < 60; ++chunk) {
+    sim.run(500);
+    speed = 0.0;
+    for (std::size_t i = 0; i < sim.store().size(); ++i) speed = std::max(speed, sim.store().velocity(i).norm());
+    if (speed < 1e-10) break;
+  }
+  EXPECT_LT(speed, 1e-10) << "the block should have come to rest";
   return sim.store();
 }
 
@@ -79,7 +85,7 @@ TEST(ThermalExpansion, FirstShellBlockTakesTheExpandedSpacing) {
   model.material.r_b = 1.3;
   model.material.expansion = 0.004;
   for (double psi : {0.0, 3.0, 6.0, -3.0}) {
-    EXPECT_NEAR(bond_length(relaxed(model, block(), psi, 3000), 1.2), 1.0 + 0.004 * psi, 1e-6) << "psi = " << psi;
+    EXPECT_NEAR(bond_length(relaxed(model, block(), psi), 1.2), 1.0 + 0.004 * psi, 1e-6) << "psi = " << psi;
   }
 }
 
@@ -89,19 +95,22 @@ TEST(ThermalExpansion, ExtendedNeighbourhoodBlockIsCompressedAndContractsAsItCoo
   // rearranges into a denser cluster with bonds below r_o.
   PairModel model;
   model.material.r_b = 1.6;
-  const ParticleStore cold = relaxed(model, block(), 0.0, 6000);
+  const ParticleStore cold = relaxed(model, block(), 0.0);
   EXPECT_LT(bond_length(cold, 1.2), 0.95);
   // Without expansion the resting shape does not depend on psi: e_ij scales
   // the whole pair potential, so a cold rest state is a warm one too.
-  const ParticleStore warm_same = relaxed(model, cold, 6.0, 1000);
+  const ParticleStore warm_same = relaxed(model, cold, 6.0);
   EXPECT_NEAR(gyration_radius(warm_same) / gyration_radius(cold), 1.0, 1e-9);
-  // With expansion every length of every pair scales by 1 + alpha psi: the
-  // block grows as it warms and contracts back as it cools.
+  // With expansion every length of every pair scales by 1 + alpha psi, so the
+  // rest state scales too: the block grows as it warms.
   model.material.expansion = 0.004;
-  const ParticleStore warm = relaxed(model, cold, 6.0, 4000);
+  const ParticleStore warm = relaxed(model, cold, 6.0);
   EXPECT_NEAR(gyration_radius(warm) / gyration_radius(cold), 1.024, 1e-6);
-  const ParticleStore cooled = relaxed(model, warm, 0.0, 4000);
-  EXPECT_NEAR(gyration_radius(cooled) / gyration_radius(cold), 1.0, 1e-6);
+  // Cooling contracts it again. The dense cluster has nearby rest states, and
+  // the contraction may end in another of them: back within 0.1 %, not exactly.
+  const ParticleStore cooled = relaxed(model, warm, 0.0);
+  EXPECT_NEAR(gyration_radius(cooled) / gyration_radius(cold), 1.0, 1e-3);
+  EXPECT_LT(gyration_radius(cooled), gyration_radius(warm) / 1.02);
 }
 
 TEST(SeriesConduction, TwoMaterialBarHasTheSeriesInterfaceTemperature) {

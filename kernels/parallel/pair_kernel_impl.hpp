@@ -12,19 +12,6 @@
 
 namespace molten::parallel {
 
-// A thread's buffers for one particle's kept neighbours, grown to the longest row seen.
-struct ThreadScratch {
-  std::vector<std::uint32_t> j;
-  std::vector<double> dx, dy, dz;
-  void reserve(std::size_t count) {
-    if (j.size() >= count) return;
-    j.resize(count);
-    dx.resize(count);
-    dy.resize(count);
-    dz.resize(count);
-  }
-};
-
 template <KernelFeatures F>
 KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
                          const NeighbourList& list, ParticleStore& s) {
@@ -54,106 +41,84 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
   const double iLx = box.inverse_image_length(0), iLy = box.inverse_image_length(1),
                iLz = box.inverse_image_length(2);
   const double heat_factor = F.conduction == Conduction::uniform ? c.heat_factor : c.geometric_factor;
-  // The largest cutoff any pair can have: the model's, or with mixed pairs the list's cutoff
-  // (PairModel::cutoff, the largest at any psi).
-  const double prefilter2 = mixed ? list.cutoff() * list.cutoff() : c.geometry.cutoff2;
+  const pair::PairCoefficients uniform_pc{c.two_h_e_o, c.inv_2h, c.geometry};
 
   const std::size_t blocks = (n + kEnergyBlock - 1) / kEnergyBlock;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
 
-#pragma omp parallel
-  {
-    // Per thread: the compacted neighbours of one particle and their separations.
-    ThreadScratch scratch;
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      double energy_b = 0.0;
-      const std::size_t end = std::min(n, (b + 1) * kEnergyBlock);
-      for (std::size_t i = b * kEnergyBlock; i < end; ++i) {
-        const double xi = x[i], yi = y[i], zi = z[i];
-        const std::uint32_t* row = list.row(i);
-        const std::uint32_t count = list.count(i);
-        scratch.reserve(count);
-        std::uint32_t* near_j = scratch.j.data();
-        double *near_dx = scratch.dx.data(), *near_dy = scratch.dy.data(), *near_dz = scratch.dz.data();
-        // Pass 1: separations of every listed pair, keeping those that can be in
-        // N_i. About half the listed pairs of a close-packed solid are beyond the
-        // cutoff (the skin's and the shell on r_b); pass 2 does the arithmetic for
-        // the rest only, in list order, so the sums stay the same for any thread count.
-        std::uint32_t kept = 0;
-        for (std::uint32_t k = 0; k < count; ++k) {
-          const std::uint32_t j = row[k];
-          double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
-          dx -= Lx * std::nearbyint(dx * iLx);
-          dy -= Ly * std::nearbyint(dy * iLy);
-          dz -= Lz * std::nearbyint(dz * iLz);
-          near_j[kept] = j;
-          near_dx[kept] = dx;
-          near_dy[kept] = dy;
-          near_dz[kept] = dz;
-          kept += dx * dx + dy * dy + dz * dz < prefilter2 ? 1u : 0u;
-        }
-        const double psi_i = reads_psi ? psi[i] : 0.0;
-        const double theta_i = F.heat ? theta[i] : 0.0;
-        const double k_i = per_particle_k ? k_col[i] : 0.0;
-        const pair::MixedCoefficients* table_i =
-            mixed ? table + static_cast<std::size_t>(material[i]) * materials : nullptr;
-        const double vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
-        const double n_i = symmetric ? n_nb[i] : 0.0;
-        double fxi = 0.0, fyi = 0.0, fzi = 0.0, heat = 0.0, members = 0.0, energy_i = 0.0;
-        // Pass 2, per kept pair: contiguous separations, gathers of psi, theta (+ v);
-        // ~45 flops with heat and the cubic weight.
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double energy_b = 0.0;
+    const std::size_t end = std::min(n, (b + 1) * kEnergyBlock);
+    for (std::size_t i = b * kEnergyBlock; i < end; ++i) {
+      const double xi = x[i], yi = y[i], zi = z[i];
+      const double psi_i = reads_psi ? psi[i] : 0.0;
+      const double theta_i = F.heat ? theta[i] : 0.0;
+      const double k_i = per_particle_k ? k_col[i] : 0.0;
+      const pair::MixedCoefficients* table_i = mixed ? table + static_cast<std::size_t>(material[i]) * materials : nullptr;
+      const double vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
+      const double n_i = symmetric ? n_nb[i] : 0.0;
+      const std::uint32_t* row = list.row(i);
+      const std::uint32_t count = list.count(i);
+      double fxi = 0.0, fyi = 0.0, fzi = 0.0, heat = 0.0, members = 0.0, energy_i = 0.0;
+      // Per pair: gathers x, y, z (+ psi, theta, v); ~45 flops with heat and the cubic weight.
 #pragma omp simd reduction(+ : fxi, fyi, fzi, heat, members, energy_i)
-        for (std::uint32_t k = 0; k < kept; ++k) {
-          const std::uint32_t j = near_j[k];
-          const double dx = near_dx[k], dy = near_dy[k], dz = near_dz[k];
-          const double r2 = dx * dx + dy * dy + dz * dz;
-          pair::PairCoefficients pc{c.two_h_e_o, c.inv_2h, c.geometry};
-          if constexpr (mixed) pc = pair::coefficients_at(table_i[material[j]], psi_i, psi[j]);
-          const bool inside = r2 < pc.geometry.cutoff2;
-          double weight = 1.0;  // of the heat term and of n_i
-          if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2), pc.geometry).w;
-          members += inside ? weight : 0.0;
-          if constexpr (F.force) {
-            const double e = reads_psi ? pair::depth(psi_i, psi[j], pc.two_h_e_o, pc.inv_2h) : c.e_o;
-            const pair::PairTerms t =
-                pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, pc.geometry, c);
-            double f_over_r = t.force_over_r;
-            if constexpr (F.damping) {
-              const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
-              f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, pc.geometry, c);
-            }
-            const double fr = inside ? f_over_r : 0.0;
-            fxi += fr * dx;
-            fyi += fr * dy;
-            fzi += fr * dz;
-            if constexpr (F.energy) energy_i += inside ? 0.5 * t.energy : 0.0;
-          }
-          if constexpr (F.heat) {
-            double g = weight * pair::heat_term(theta_i, theta[j], r2);
-            if constexpr (symmetric) g *= pair::symmetric_scale(n_i, n_nb[j]);
-            if constexpr (per_particle_k) g *= pair::harmonic_mean(k_i, k_col[j]);
-            if constexpr (tensor_k) g *= c.tensor.along(dx, dy, dz) / r2;
-            heat += inside ? g : 0.0;
-          }
-        }
+      for (std::uint32_t k = 0; k < count; ++k) {
+        const std::uint32_t j = row[k];
+        double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
+        dx -= Lx * std::nearbyint(dx * iLx);
+        dy -= Ly * std::nearbyint(dy * iLy);
+        dz -= Lz * std::nearbyint(dz * iLz);
+        const double r2 = dx * dx + dy * dy + dz * dz;
+        // A mixed pair's own coefficients; any other pair refers to the model's.
+        // (A per-pair copy of the model's, even loop-invariant, made GCC 12's
+        // vectorised loop 2.7 times slower.)
+        pair::PairCoefficients mixed_pc{};
+        if constexpr (mixed) mixed_pc = pair::coefficients_at(table_i[material[j]], psi_i, psi[j]);
+        const pair::PairCoefficients& pc = mixed ? mixed_pc : uniform_pc;
+        const bool inside = r2 < pc.geometry.cutoff2;
+        double weight = 1.0;  // of the heat term and of n_i
+        if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2), pc.geometry).w;
+        members += inside ? weight : 0.0;
         if constexpr (F.force) {
-          fx[i] = fxi;
-          fy[i] = fyi;
-          fz[i] = fzi;
+          const double e = reads_psi ? pair::depth(psi_i, psi[j], pc.two_h_e_o, pc.inv_2h) : c.e_o;
+          const pair::PairTerms t =
+              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, pc.geometry, c);
+          double f_over_r = t.force_over_r;
+          if constexpr (F.damping) {
+            const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
+            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, pc.geometry, c);
+          }
+          const double fr = inside ? f_over_r : 0.0;
+          fxi += fr * dx;
+          fyi += fr * dy;
+          fzi += fr * dz;
+          if constexpr (F.energy) energy_i += inside ? 0.5 * t.energy : 0.0;
         }
         if constexpr (F.heat) {
-          if constexpr (symmetric) {
-            heat_rate[i] = heat_factor * heat;
-          } else {
-            heat_rate[i] = members > 0.0 ? heat_factor * heat / members : 0.0;
-          }
+          double g = weight * pair::heat_term(theta_i, theta[j], r2);
+          if constexpr (symmetric) g *= pair::symmetric_scale(n_i, n_nb[j]);
+          if constexpr (per_particle_k) g *= pair::harmonic_mean(k_i, k_col[j]);
+          if constexpr (tensor_k) g *= c.tensor.along(dx, dy, dz) / r2;
+          heat += inside ? g : 0.0;
         }
-        if constexpr (!symmetric) n_nb[i] = members;
-        energy_b += energy_i;
       }
-      if constexpr (F.energy) block_energy[b] = energy_b;
+      if constexpr (F.force) {
+        fx[i] = fxi;
+        fy[i] = fyi;
+        fz[i] = fzi;
+      }
+      if constexpr (F.heat) {
+        if constexpr (symmetric) {
+          heat_rate[i] = heat_factor * heat;
+        } else {
+          heat_rate[i] = members > 0.0 ? heat_factor * heat / members : 0.0;
+        }
+      }
+      if constexpr (!symmetric) n_nb[i] = members;
+      energy_b += energy_i;
     }
+    if constexpr (F.energy) block_energy[b] = energy_b;
   }
 
   KernelResult result;
