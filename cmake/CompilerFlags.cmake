@@ -22,3 +22,29 @@ if(MOLTEN_SANITIZE)
     -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(molten_flags INTERFACE -fsanitize=address,undefined)
 endif()
+
+# ThreadSanitizer: the `tsan` preset (clang with LLVM's libomp). GCC's libgomp
+# is not instrumented, so its barriers look like races; libomp run with the
+# Archer tool (OMP_TOOL_LIBRARIES=libarcher.so, scripts/sanitize.sh) tells
+# TSan about every OpenMP synchronisation instead, and needs no suppressions.
+option(MOLTEN_TSAN "Build with ThreadSanitizer (clang and libomp; see scripts/sanitize.sh)" OFF)
+if(MOLTEN_TSAN)
+  if(MOLTEN_SANITIZE)
+    message(FATAL_ERROR "MOLTEN_TSAN and MOLTEN_SANITIZE (AddressSanitizer) cannot be combined")
+  endif()
+  target_compile_options(molten_flags INTERFACE -fsanitize=thread -fno-omit-frame-pointer)
+  target_link_options(molten_flags INTERFACE -fsanitize=thread)
+endif()
+
+# libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang only. The library
+# code is built with fuzzer coverage and ASan+UBSan; each target adds the
+# fuzzer's main() at link time.
+option(MOLTEN_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
+if(MOLTEN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MOLTEN_FUZZ needs clang (e.g. -DCMAKE_CXX_COMPILER=clang++-14); found ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  target_compile_options(molten_flags INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(molten_flags INTERFACE -fsanitize=address,undefined)
+endif()

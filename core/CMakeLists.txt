@@ -10,6 +10,7 @@ add_library(molten_core STATIC
   info.cpp
   integrator.cpp
   lattice.cpp
+  memory_estimate.cpp
   neighbour_list.cpp
   objects.cpp
   particle_store.cpp

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <csignal>
 #include <limits>
 #include <memory>
 
@@ -49,7 +50,9 @@ const std::vector<std::string> kThermoColumns = {
     "step",   "time",  "kinetic", "potential", "total", "sum_psi", "heat_in",       "heat_out",   "imbalance",
     "T_mean", "T_max", "n_mean",  "n_min",     "n_max", "wall_s",  "crystallinity", "bonds_mean"};
 
-// Bonds of the run's start (or of the resumed state) for the local order.
+// Bonds of the run's start for the local order. They are taken from the
+// scene's freshly built particles, also when resuming, so a resumed run's
+// frames and thermo rows are bitwise those of the uninterrupted run.
 constexpr double kBondRadius = 1.2;  // in r_o: the first shell and its thermal spread
 
 class Outputs {
@@ -65,7 +68,8 @@ class Outputs {
       thermo_ = std::make_unique<io::CsvTable>(dir_ / name, kThermoColumns);
     }
     const double r_o = scene.model.material.r_o;
-    bonds_ = analysis::bonds_within(sim.store(), sim.box(), kBondRadius * r_o);
+    const scene::Built initial = scene::build_particles(scene);
+    bonds_ = analysis::bonds_within(initial.store, initial.box, kBondRadius * r_o);
     const scene::Body& first = scene.bodies.front();
     lattice_ = first.shape == scene::BodyShape::data ? std::nullopt : std::optional<LatticeKind>(first.lattice);
     settings_.width = scene.outputs.camera.width;
@@ -204,11 +208,27 @@ Simulation start(const scene::Scene& scene, const RunOptions& options) {
                             scene.environment);
 }
 
+std::string signal_name(int sig) {
+  switch (sig) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    default: return fmt::format("signal {}", sig);
+  }
+}
+
 }  // namespace
 
 void apply_overrides(scene::Scene& scene, const RunOptions& o) {
   if (o.steps) scene.steps = *o.steps;
-  if (o.duration) scene.steps = std::lround(*o.duration / scene.integrator.dt);
+  if (o.duration) {
+    const double steps = std::round(*o.duration / scene.integrator.dt);
+    // lround() of a value beyond long's range is undefined; a run that long is a typo anyway.
+    if (!(steps <= static_cast<double>(std::numeric_limits<long>::max() / 2))) {
+      throw std::invalid_argument(fmt::format("--time {} is {:.3g} steps of dt = {}: more than a run can count",
+                                              *o.duration, steps, scene.integrator.dt));
+    }
+    scene.steps = static_cast<long>(steps);
+  }
   if (o.out_dir) scene.outputs.dir = *o.out_dir;
   if (o.thermo_every) scene.outputs.thermo_every = *o.thermo_every;
   if (o.frames_every) scene.outputs.frames_every = *o.frames_every;
@@ -216,7 +236,8 @@ void apply_overrides(scene::Scene& scene, const RunOptions& o) {
   if (o.path) scene.path = *o.path;
 }
 
-void run_scene(const scene::Scene& scene, const RunOptions& options, std::FILE* log) {
+RunResult run_scene(const scene::Scene& scene, const RunOptions& options, std::FILE* log) {
+  if (options.memory_limit) check_memory(scene, estimate_memory(scene), *options.memory_limit);
   Simulation sim = start(scene, options);
   const double psi0 = options.resume ? sim.energies().thermal - sim.ledger().total() : sim.energies().thermal;
   Outputs out(scene, sim, psi0, options.resume.has_value());
@@ -235,13 +256,15 @@ void run_scene(const scene::Scene& scene, const RunOptions& options, std::FILE* 
   const long last = options.resume ? std::max(scene.steps, sim.step_count()) : scene.steps;
   Progress progress(log, options.progress, sim.step_count(), last);
   const auto every = [&](long k) { return k > 0 && sim.step_count() % k == 0; };
+  const auto stop_signal = [&] { return options.stop ? options.stop->load(std::memory_order_relaxed) : 0; };
   const scene::Outputs& o = scene.outputs;
   if (!options.resume) {
     if (o.thermo_every > 0) out.thermo(sim, 0.0);
     if (o.frames_every > 0) out.frames(sim);
   }
   try {
-    while (sim.step_count() < last) {
+    // The flag is read between steps only: a step is never left half done.
+    while (sim.step_count() < last && stop_signal() == 0) {
       sim.step();
       if (every(o.thermo_every)) out.thermo(sim, wall());
       if (every(o.frames_every)) out.frames(sim);
@@ -252,11 +275,24 @@ void run_scene(const scene::Scene& scene, const RunOptions& options, std::FILE* 
     progress.finish();
     throw;  // the last periodic checkpoint is the last good state; nothing non-finite is written
   }
+  RunResult result;
+  result.step = sim.step_count();
+  result.stopped_by = sim.step_count() < last ? stop_signal() : 0;
+  // Stopped early: the thermo table ends at the step the checkpoint holds, so
+  // a resumed run's table (thermo-from-<step>.csv) continues it without a gap.
+  if (result.stopped_by != 0 && o.thermo_every > 0 && !every(o.thermo_every)) out.thermo(sim, wall());
   progress.update(sim, out.frame(sim), true);
   progress.finish();
-  const fs::path final_checkpoint = out.checkpoint(sim);
-  fmt::print(log, "molten: done, {} steps in {:.3g} s; final checkpoint {}\n", sim.step_count(), wall(),
-             final_checkpoint.string());
+  result.checkpoint = out.checkpoint(sim);
+  if (result.stopped_by != 0) {
+    fmt::print(log, "molten: stopped by {} at step {} of {}; checkpoint {}; continue with --resume {}\n",
+               signal_name(result.stopped_by), sim.step_count(), last, result.checkpoint.string(),
+               result.checkpoint.string());
+  } else {
+    fmt::print(log, "molten: done, {} steps in {:.3g} s; final checkpoint {}\n", sim.step_count(), wall(),
+               result.checkpoint.string());
+  }
+  return result;
 }
 
 }  // namespace molten

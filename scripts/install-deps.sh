@@ -1,12 +1,15 @@
 #!/usr/bin/env bash
-# Installs the Debian packages molten builds with, when any is missing.
-# Safe to run repeatedly: it does nothing when everything is present.
+# Installs the Debian packages molten builds with, when any is missing, and
+# the extra packages named on the command line (the sanitizer and fuzz scripts'
+# clang). Safe to run repeatedly: it does nothing when everything is present.
+# Usage: bash scripts/install-deps.sh [PACKAGE...]
 set -euo pipefail
 
 packages=(
   cmake ninja-build g++ pkg-config
   libeigen3-dev libfftw3-dev libcli11-dev libfmt-dev libtomlplusplus-dev libpng-dev
   libgtest-dev libbenchmark-dev
+  "$@"
 )
 
 missing=()

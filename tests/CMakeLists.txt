@@ -24,3 +24,10 @@ molten_add_test(test_validity SOURCES test_validity.cpp)
 molten_add_test(test_extended_physics SOURCES test_extended_physics.cpp THREADS ${MOLTEN_TEST_THREADS})
 molten_add_test(test_model_physics SOURCES test_model_physics.cpp THREADS 1)
 molten_add_test(test_extremes SOURCES test_extremes.cpp THREADS 1 2)
+
+# Robustness (docs/robustness.md): resource limits, and the program under kills and full disks.
+molten_add_test(test_robustness SOURCES test_robustness.cpp)
+add_test(NAME fault_injection
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault_injection.sh $<TARGET_FILE:molten> ${PROJECT_SOURCE_DIR}/scenes)
+set_tests_properties(fault_injection PROPERTIES TIMEOUT 300)
+add_subdirectory(fuzz)

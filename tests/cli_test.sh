@@ -5,6 +5,7 @@ molten=$1
 scenes=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1  # a command that should be refused but runs writes its scene's default folder here
 failures=0
 passes=0
 expect() {  # expect CODE DESCRIPTION COMMAND...
@@ -46,6 +47,73 @@ expect 2 "missing scene file" "$molten" run "$work/none.toml" --quiet
 expect 2 "bad command-line value" "$molten" run "$scenes/heat_bar.toml" --threads 0
 printf 'not a checkpoint\n' >"$work/fake.ckpt"
 expect 3 "foreign checkpoint is refused" "$molten" run "$scenes/heat_bar.toml" --resume "$work/fake.ckpt" --quiet
+
+# Out-of-range values are usage errors that name the option, never crashes or silent clamps.
+refused() {  # refused OPTION-NAME-IN-MESSAGE ARGS...: exit 2, and the message names the option
+  local name=$1
+  shift
+  expect 2 "refused: $*" "$molten" "$@"
+  check "the refusal of '$*' names $name" grep -q -- "$name" "$work/err"
+}
+bar="$scenes/heat_bar.toml"
+refused --threads run "$bar" --threads -1 --quiet
+refused --threads run "$bar" --threads 100000 --quiet
+refused --threads run "$bar" --threads two --quiet
+refused --steps run "$bar" --steps -5 --quiet
+refused --steps run "$bar" --steps 1e99 --quiet
+refused --time run "$bar" --time 0 --quiet
+refused --time run "$bar" --time -1 --quiet
+refused --time run "$bar" --time 1e300 --quiet
+refused --thermo-every run "$bar" --thermo-every -1 --quiet
+refused --frames-every run "$bar" --frames-every -10 --quiet
+refused --checkpoint-every run "$bar" --checkpoint-every -3 --quiet
+refused --scale run "$bar" --scale 0 --quiet
+refused --memory-limit run "$bar" --memory-limit 0 --quiet
+refused --memory-limit run "$bar" --memory-limit 8X --quiet
+refused --steps validate "$bar" --steps 0
+refused --tolerance validate "$bar" --tolerance -1
+check "no output folder from a refused command line" test ! -e "$work/molten-out"
+
+# Resource limits: the estimate is checked before anything is built or written.
+expect 0 "info reports the memory estimate" "$molten" info "$bar"
+check "info names the estimate" grep -q "^estimate .* at the peak" "$work/out"
+expect 2 "a scene over --memory-limit is refused" "$molten" info "$bar" --memory-limit 1M
+check "the refusal gives the estimate and the limit" \
+  grep -q 'scene "heat_bar" .* needs an estimated .* for 1440 particles .* more than the 1 MiB limit (--memory-limit 1M)' "$work/err"
+expect 2 "a scene larger than the machine is refused" "$molten" run "$bar" --scale 1000 --out "$work/huge" --quiet
+check "the refusal names the available memory" grep -q "1440000000000 particles.*limit (MemAvailable\|1440000000000 particles.*limit (the memory left" "$work/err"
+check "nothing is written for a scene that does not fit" test ! -e "$work/huge"
+
+# Signals: SIGTERM or SIGINT ends the current step, checkpoints it, flushes the
+# thermo table and exits 5; resuming from that checkpoint continues bitwise.
+steps=400
+expect 0 "an uninterrupted run" "$molten" run "$bar" --steps $steps --out "$work/whole" --checkpoint-every 0 --quiet
+stop_run() {  # stop_run SIGNAL DIR: starts a run, signals it once its first periodic checkpoint exists
+  local sig=$1 dir=$2
+  set -m  # own process group: a background job of a script otherwise starts with SIGINT ignored
+  "$molten" run "$bar" --steps $steps --out "$dir" --checkpoint-every 50 --thermo-every 7 --quiet >"$work/out" 2>"$work/err" &
+  local pid=$!
+  set +m
+  for _ in $(seq 300); do [ -e "$dir/checkpoints/step-000000050.ckpt" ] && break; sleep 0.05; done
+  kill -s "$sig" "$pid"
+  wait "$pid"
+}
+for sig in TERM INT; do
+  dir="$work/stopped-$sig"
+  stop_run $sig "$dir"
+  got=$?
+  check "SIG$sig stops the run with exit 5 (got $got)" test "$got" -eq 5
+  check "SIG$sig: the message says where to continue" grep -q "stopped by SIG$sig at step [0-9]* of $steps; checkpoint" "$work/out"
+  last=$(ls "$dir/checkpoints" | sort | tail -n 1)
+  at=$(echo "$last" | sed 's/step-0*\([0-9]*\)\.ckpt/\1/')
+  check "SIG$sig stopped before the end (step $at)" test "$at" -lt $steps
+  check "SIG$sig: the thermo table ends at the checkpointed step" \
+    test "$(tail -n 1 "$dir/thermo.csv" | cut -d, -f1)" = "$at"
+  expect 0 "SIG$sig: resume from the stop's checkpoint" "$molten" run "$bar" --steps $steps --out "$dir" \
+    --resume "$dir/checkpoints/$last" --checkpoint-every 0 --quiet
+  check "SIG$sig: the resumed run ends bitwise where the uninterrupted one did" \
+    cmp -s "$work/whole/checkpoints/step-000000400.ckpt" "$dir/checkpoints/step-000000400.ckpt"
+done
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

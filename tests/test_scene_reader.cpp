@@ -258,6 +258,16 @@ duration = 10.0
   EXPECT_EQ(d.message, "give steps or duration, not both");
 }
 
+TEST(SceneReaderErrors, DurationOfTooManySteps) {
+  const Diagnostic d = only_error(R"([[body]]
+[run]
+dt = 1e-300
+duration = 1e300
+)");
+  expect_at(d, "run.duration", 4, 12);
+  EXPECT_EQ(d.message, "duration / dt is more than 2^50 steps");
+}
+
 TEST(SceneReaderErrors, BoxNeedsHiAboveLo) {
   const Diagnostic d = only_error(R"([[body]]
 [box]

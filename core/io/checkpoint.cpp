@@ -3,6 +3,7 @@
 #include <array>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <vector>
 
 #include "io/atomic_file.hpp"
@@ -83,6 +84,7 @@ class Reader {
  private:
   void take(void* out, std::size_t n, const char* what) {
     if (n > bytes_.size() - at_) fail(what);
+    if (n == 0) return;  // an empty column's data() is null, which memcpy must not get even for 0 bytes
     std::memcpy(out, bytes_.data() + at_, n);
     at_ += n;
   }
@@ -199,6 +201,12 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   ParticleStore store(OptionalColumns{sigma, k});
   store.resize(n);
   for_each_column(store, [&r](auto& column) { r.array(column.data(), column.size(), "the particle columns"); });
+  // The store hands out id max + 1 next, which must stay representable.
+  for (const ParticleId pid : store.id) {
+    if (pid == std::numeric_limits<ParticleId>::max()) {
+      throw ParseError(path, 0, "damaged checkpoint: particle id " + std::to_string(pid) + " is too large");
+    }
+  }
   store.sync_next_id();
   RunState& s = cp.state;
   s.store = std::move(store);

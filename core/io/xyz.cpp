@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cctype>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -244,6 +245,8 @@ XyzFrame read_xyz(const std::filesystem::path& path) {
     if (layout.id >= 0) {
       const ParticleId pid = in.integer(fields[static_cast<std::size_t>(layout.id)], "id");
       if (pid < 0) in.fail(fmt::format("negative id {}", pid));
+      // The store hands out id max + 1 next, which must stay representable.
+      if (pid == std::numeric_limits<ParticleId>::max()) in.fail(fmt::format("id {} is too large", pid));
       const auto [it, fresh] = line_of_id.emplace(pid, in.number());
       if (!fresh) in.fail(fmt::format("id {} appears twice (first on line {})", pid, it->second));
       s.id[i] = pid;

@@ -375,7 +375,15 @@ Scene read(const toml::table& root, const std::string& file) {
     const std::optional<double> duration = r->optional_number("duration", Range::positive());
     s.steps = r->integer("steps", s.steps, 0, 1L << 50);
     if (duration && r->has("steps")) r->error("duration", "give steps or duration, not both");
-    if (duration) s.steps = std::lround(*duration / s.integrator.dt);
+    if (duration) {
+      // Held to the range of `steps`: lround() beyond long's range gives an unspecified (negative) count.
+      const double steps = std::round(*duration / s.integrator.dt);
+      if (steps <= static_cast<double>(1L << 50)) {
+        s.steps = static_cast<long>(steps);
+      } else {
+        r->error("duration", "duration / dt is more than 2^50 steps", "check the units of duration and dt");
+      }
+    }
     s.integrator.scheme = r->choice("integrator", "velocity_verlet", {"velocity_verlet", "symplectic_euler"}) ==
                                   "velocity_verlet"
                               ? Scheme::velocity_verlet

@@ -1,0 +1,102 @@
+// Resource limits: the memory estimate against what a built scene really
+// holds, the size parser behind --memory-limit, and the refusal message.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "memory_estimate.hpp"
+#include "scene/scene_builder.hpp"
+#include "scene/scene_reader.hpp"
+#include "scenes_dir.hpp"
+#include "small_scenes.hpp"
+
+namespace molten {
+namespace {
+
+TEST(ParseMemorySize, AcceptsBinaryMultiplesAndBytes) {
+  EXPECT_EQ(parse_memory_size("8G"), 8ULL << 30);
+  EXPECT_EQ(parse_memory_size("500M"), 500ULL << 20);
+  EXPECT_EQ(parse_memory_size("500MiB"), 500ULL << 20);
+  EXPECT_EQ(parse_memory_size("64kb"), 64ULL << 10);
+  EXPECT_EQ(parse_memory_size("1.5G"), 3ULL << 29);
+  EXPECT_EQ(parse_memory_size("2T"), 2ULL << 40);
+  EXPECT_EQ(parse_memory_size("4096"), 4096U);
+  EXPECT_EQ(parse_memory_size("4096B"), 4096U);
+}
+
+TEST(ParseMemorySize, RefusesWhatIsNotASize) {
+  for (const char* bad : {"", "G", "-1G", "0", "0.1", "8X", "8GG", "1e30T", "nan", "inf", "8 G"}) {
+    EXPECT_THROW(parse_memory_size(bad), std::invalid_argument) << bad;
+  }
+}
+
+TEST(FormatBytes, PicksTheUnit) {
+  EXPECT_EQ(format_bytes(12), "12 bytes");
+  EXPECT_EQ(format_bytes(1536), "1.5 KiB");
+  EXPECT_EQ(format_bytes(3ULL << 30), "3 GiB");
+}
+
+// What the built simulation holds, as `molten info` reports it.
+std::uint64_t measured(const scene::Scene& s) {
+  const Simulation sim = scene::build_simulation(s);
+  return sim.store().bytes() + sim.neighbours().bytes();
+}
+
+void expect_estimate_bounds(const scene::Scene& s) {
+  const MemoryEstimate e = estimate_memory(s);
+  const double count = static_cast<double>(scene::count_particles(s));
+  // Exact for lattice blocks and sheets, the volume times the density for spheres.
+  EXPECT_NEAR(static_cast<double>(e.particles), count, 0.06 * count) << s.name;
+  // The store and lists the estimate names hold at least what was built, and
+  // not so much more that a scene which fits would be refused.
+  const auto built = static_cast<double>(measured(s));
+  const auto estimated = static_cast<double>(e.store + e.neighbours);
+  EXPECT_GE(estimated, built) << s.name;
+  EXPECT_LE(estimated, 2.5 * built) << s.name;
+  EXPECT_GT(e.total(), e.store + e.neighbours) << s.name;
+}
+
+TEST(MemoryEstimate, BoundsEveryReadyScene) {
+  for (const auto& path : testing::ready_scenes()) expect_estimate_bounds(scene::read_scene_file(path.string()));
+}
+
+TEST(MemoryEstimate, BoundsASmallScene) {
+  expect_estimate_bounds(scene::read_scene_text(testing::kEverySourceScene, "every_source"));
+}
+
+TEST(MemoryEstimate, GrowsWithTheCubeOfTheScale) {
+  scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
+  const MemoryEstimate one = estimate_memory(s);
+  scene::scale_scene(s, 10);
+  const MemoryEstimate ten = estimate_memory(s);
+  EXPECT_EQ(ten.particles, 1000 * one.particles);
+  EXPECT_NEAR(static_cast<double>(ten.total()), 1000.0 * static_cast<double>(one.total()),
+              1e-6 * static_cast<double>(ten.total()));
+}
+
+TEST(CheckMemory, RefusesWithTheEstimateAndTheLimit) {
+  const scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
+  const MemoryEstimate e = estimate_memory(s);
+  EXPECT_NO_THROW(check_memory(s, e, {e.total(), "test"}));
+  try {
+    check_memory(s, e, {e.total() - 1, "--memory-limit tiny"});
+    FAIL() << "a scene one byte over the limit was accepted";
+  } catch (const MemoryLimitError& err) {
+    const std::string what = err.what();
+    EXPECT_NE(what.find("heat_bar"), std::string::npos) << what;
+    EXPECT_NE(what.find(format_bytes(e.total())), std::string::npos) << what;
+    EXPECT_NE(what.find("--memory-limit tiny"), std::string::npos) << what;
+    EXPECT_NE(what.find(std::to_string(e.particles) + " particles"), std::string::npos) << what;
+  }
+}
+
+TEST(AvailableMemory, ReadsTheMachine) {
+  const std::optional<MemoryLimit> limit = available_memory();
+  ASSERT_TRUE(limit.has_value());  // Linux always has /proc/meminfo
+  EXPECT_GT(limit->bytes, 1ULL << 20);
+  EXPECT_FALSE(limit->source.empty());
+}
+
+}  // namespace
+}  // namespace molten
