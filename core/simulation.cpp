@@ -50,6 +50,16 @@ Simulation::Simulation(Resuming, ParticleStore store, Box box, PairModel model, 
     throw std::invalid_argument("integrator: dt must be positive and finite");
   }
   if (integrator_.heat_substeps < 1) throw std::invalid_argument("integrator: heat_substeps must be >= 1");
+  // A particle of material a keeps every pair's depth positive while psi is
+  // below min_b h_ab e_o,ab (the mixed values; h e_o itself with one material).
+  const PairModel& m = kernel_.model();
+  validity_limits_.assign(m.material_count(), std::numeric_limits<double>::infinity());
+  for (std::size_t a = 0; a < m.material_count(); ++a) {
+    for (std::size_t b = 0; b < m.material_count(); ++b) {
+      const MixedPair p = mix(m.material_at(a), m.material_at(b));
+      validity_limits_[a] = std::min(validity_limits_[a], p.h * p.e_o);
+    }
+  }
   const bool psi_zero = std::all_of(store_.psi.begin(), store_.psi.end(), [](double p) { return p == 0.0; });
   // Heat flows by conduction or from sources; with neither, no heat code runs.
   const bool sources = environment_.heat.dissipation > 0.0 || !environment_.heat.regions.empty() ||
@@ -149,25 +159,15 @@ void Simulation::check_validity(long step) const {
   // Only a force on the particles depends on the depth e_ij.
   const PairModel& model = kernel_.model();
   if (model.material.validity != Validity::error || !features_.force || !features_.thermoelastic) return;
-  // A particle of material a keeps every pair's depth positive while psi is
-  // below min_b h_ab e_o,ab (the mixed values; h e_o itself with one material).
-  std::vector<double> limits(model.material_count());
-  for (std::size_t a = 0; a < limits.size(); ++a) {
-    limits[a] = std::numeric_limits<double>::infinity();
-    for (std::size_t b = 0; b < limits.size(); ++b) {
-      const MixedPair p = mix(model.material_at(a), model.material_at(b));
-      limits[a] = std::min(limits[a], p.h * p.e_o);
-    }
-  }
   std::size_t first = store_.size();
   const double* psi = store_.psi.data();
   const std::int32_t* material = store_.material.data();
-  const double* limit = limits.data();
+  const double* limit = validity_limits_.data();
 #pragma omp parallel for schedule(static) reduction(min : first)
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (psi[i] >= limit[material[i]] && i < first) first = i;
   }
-  if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], limits[material[first]]);
+  if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], validity_limits_[material[first]]);
 }
 
 void Simulation::check_separations() const {

@@ -134,6 +134,7 @@ class Simulation {
   Environment environment_;
   HeatLedger ledger_;
   std::vector<double> source_power_;  // ledger entries' power at the current state
+  std::vector<double> validity_limits_;  // per material: the psi the `error` policy allows below
   KernelFeatures features_;       // the step's kernel
   KernelFeatures heat_features_;  // heat-only kernel for substeps 2..S
   long step_ = 0;

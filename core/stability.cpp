@@ -19,6 +19,7 @@ StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, con
   const pair::Constants c = pair::Constants::from(model);
   const pair::MixingTable table = pair::MixingTable::from(model);
   const Conduction conduction = conduction_for(model, s.has_conductivity());
+  const bool mixed = model.mixed_pairs();
   const Material& p = model.material;
   const double mm = p.m, nn = p.n;
   const std::size_t n = s.size();
@@ -33,9 +34,8 @@ StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, con
       const std::uint32_t j = list.neighbour(i, k);
       const Vec3 d = box.minimum_image(s.position(j) - s.position(i));
       const double r2 = d.squaredNorm();
-      const pair::PairCoefficients pc = model.mixed_pairs()
-                                            ? pair::coefficients_at(table.at(s.material[i], s.material[j]), s.psi[i], s.psi[j])
-                                            : pair::PairCoefficients{c.two_h_e_o, c.inv_2h, c.geometry};
+      const pair::PairCoefficients pc =
+          pair::coefficients_for(mixed, c, table, s.material[i], s.material[j], s.psi[i], s.psi[j]);
       if (!(r2 < pc.geometry.cutoff2)) continue;
       r2_min = std::min(r2_min, r2);
       const double r = std::sqrt(r2);

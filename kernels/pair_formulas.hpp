@@ -123,6 +123,15 @@ inline PairCoefficients coefficients_at(const MixedCoefficients& m, double psi_i
   return {m.two_h_e_o, m.inv_2h, m.geometry.at_scale(expansion_scale(psi_i, psi_j, m.expansion, m.h_e_o))};
 }
 
+// The coefficients of pair (i, j) of materials a, b: a mixed pair's from the
+// table at the pair's psi, any other pair's the model's. For the paths that
+// branch at run time (reference, stability); the parallel kernel picks at compile time.
+inline PairCoefficients coefficients_for(bool mixed, const Constants& c, const MixingTable& table, std::int32_t a,
+                                         std::int32_t b, double psi_i, double psi_j) {
+  if (!mixed) return {c.two_h_e_o, c.inv_2h, c.geometry};
+  return coefficients_at(table.at(a, b), psi_i, psi_j);
+}
+
 // k_ij of two particles of conductivities k_i, k_j: the harmonic mean, which is
 // the series conductance of two half-bonds (zero if either is zero).
 inline double harmonic_mean(double k_i, double k_j) {

@@ -33,12 +33,9 @@ double damping(const PairModel& model, double r2, double dv_dot_d, const pair::G
   return pair::damping_over_r2<WeightKind::none>(r2, dv_dot_d, g, c);
 }
 
-// The depth and lengths of pair (i, j): the model's, or the mixed materials'
-// at the pair's psi (eq. 6.15).
 pair::PairCoefficients coefficients(const PairModel& model, const pair::Constants& c, const pair::MixingTable& table,
                                     const ParticleStore& s, std::size_t i, std::size_t j) {
-  if (!model.mixed_pairs()) return {c.two_h_e_o, c.inv_2h, c.geometry};
-  return pair::coefficients_at(table.at(s.material[i], s.material[j]), s.psi[i], s.psi[j]);
+  return pair::coefficients_for(model.mixed_pairs(), c, table, s.material[i], s.material[j], s.psi[i], s.psi[j]);
 }
 
 }  // namespace
