@@ -102,18 +102,7 @@ args+=(--benchmark_repetitions="$repetitions" --benchmark_display_aggregates_onl
        --benchmark_enable_random_interleaving=true
        --benchmark_out="$out.partial" --benchmark_out_format=json)
 
-# Busy CPU ticks of the whole machine against molten_bench's own CPU time: what
-# other processes took while the suite ran (a shared machine's main noise).
-busy_ticks() { awk '/^cpu /{print $2 + $3 + $4 + $7 + $8 + $9}' /proc/stat; }
-# Sets REPLY to the CPU seconds of this shell's finished children (never call it
-# as $(...): a subshell would report its own, empty, children).
-children_cpu() {
-  local f
-  f=$(mktemp)
-  times > "$f"
-  REPLY=$(awk 'NR == 2 {split($0, t, /[ ms]+/); print 60 * t[1] + t[2] + 60 * t[3] + t[4]}' "$f")
-  rm -f "$f"
-}
+source perf/cpu_accounting.sh
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== record.sh: commit $commit, $compiler_version, $cpu; load average $load_start"
 echo "== $bench ${args[*]} ${extra[*]}"

@@ -56,18 +56,7 @@ if ((quick)); then
   args+=(--benchmark_filter='N:32000/' --benchmark_min_time=0.01 --benchmark_repetitions=1 --molten_steps=20)
 fi
 
-# Busy CPU time of the whole machine, in clock ticks: compared with molten_bench's
-# own CPU time it tells how much other processes took while the suite ran.
-busy_ticks() { awk '/^cpu /{print $2 + $3 + $4 + $7 + $8 + $9}' /proc/stat; }
-# Sets REPLY to the CPU seconds (user + system) of this shell's finished children.
-# Called directly, never as $(...): a subshell would report its own, empty, children.
-children_cpu() {
-  local f
-  f=$(mktemp)
-  times > "$f"
-  REPLY=$(awk 'NR == 2 {split($0, t, /[ ms]+/); print 60 * t[1] + t[2] + 60 * t[3] + t[4]}' "$f")
-  rm -f "$f"
-}
+source perf/cpu_accounting.sh
 
 echo "== $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) CPUs; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== $bench ${args[*]} ${extra[*]}"
