@@ -10,6 +10,11 @@ target_compile_options(molten_flags INTERFACE
   # sqrt() setting errno keeps GCC from vectorising the pair loop; results are
   # unchanged (IEEE sqrt is exact) and nothing in molten reads errno.
   -fno-math-errno
+  # Without it GCC 12 does not vectorise the double-to-float conversions of the
+  # mixed-precision pair loop (a conversion may raise an FP exception). Nothing
+  # in molten reads or traps FP exception flags; it permits no reassociation,
+  # so sums keep their order and results stay thread-count independent.
+  -fno-trapping-math
   # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105651).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 

@@ -6,11 +6,13 @@
 #include <numbers>
 
 #include "memory_estimate.hpp"
+#include "scene/presets.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace molten {
 
-void print_scene_info(const scene::Scene& scene, std::FILE* out) {
+void print_scene_info(const scene::Scene& input, std::FILE* out) {
+  const scene::Scene scene = scene::resolved(input);
   Simulation sim = scene::build_simulation(scene);
   const std::size_t n = sim.store().size();
   const StabilityEstimate est = sim.stability();
@@ -33,12 +35,19 @@ void print_scene_info(const scene::Scene& scene, std::FILE* out) {
              sim.neighbours().range(), scene.units.length);
   fmt::print(out, "time step    dt = {} {}; stable below {:.4g} (mechanics), {:.4g} (heat); heat substeps {}\n",
              scene.integrator.dt, scene.units.time, est.dt_mechanics, est.dt_heat, sim.integrator().heat_substeps);
+  if (input.preset) {
+    fmt::print(out, "preset       {}: dt = {} x the stability estimate, {} precision, heat substeps auto\n",
+               scene::to_string(*input.preset), scene::numerics_of(*input.preset).dt_fraction,
+               scene.integrator.precision == Precision::mixed ? "mixed" : "double");
+  }
   fmt::print(out, "run          {} steps, {} {}\n", scene.steps, static_cast<double>(scene.steps) * scene.integrator.dt,
              scene.units.time);
-  fmt::print(out, "kernel       force {}, heat {}, thermoelastic {}, weight {}, exponents {}, heat norm {}, damping {}\n",
+  fmt::print(out, "kernel       force {}, heat {}, thermoelastic {}, weight {}, exponents {}, heat norm {}, damping {}, "
+                  "precision {}\n",
              f.force ? "on" : "off", f.heat ? "on" : "off", f.thermoelastic ? "on" : "off", to_string(f.weight),
              f.exponents == Exponents::m2n4 ? "m=2,n=4 fast path" : "general",
-             f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off");
+             f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off",
+             f.precision == Precision::mixed ? "mixed (float pairs, double sums)" : "double");
   fmt::print(out, "heat scaling {}; validity policy {}\n", to_string(scene.model.heat_scaling),
              to_string(f.validity));
   fmt::print(out, "objects      {}; region sources {}; dissipation {}\n", scene.environment.objects.size(),

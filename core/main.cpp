@@ -21,6 +21,7 @@
 #include "io/parse_error.hpp"
 #include "memory_estimate.hpp"
 #include "runner.hpp"
+#include "scene/presets.hpp"
 #include "scene/scene_reader.hpp"
 #include "validate.hpp"
 
@@ -113,6 +114,8 @@ int main(int argc, char** argv) {
   int scale = 1;
   molten::RunOptions run_options;
   std::string path_name;
+  std::string precision_name;
+  std::string preset_name;
   bool quiet = false;
   CLI::App* run = app.add_subcommand("run", "run a scene (default: the built-in beam_melt) and write its outputs");
   run->add_option("scene", scene_path, "scene file (TOML); none: the built-in beam_melt");
@@ -130,6 +133,12 @@ int main(int argc, char** argv) {
       ->check(kNonNegative);
   run->add_option("--resume", run_options.resume, "continue from this checkpoint")->check(CLI::ExistingFile);
   run->add_option("--path", path_name, "parallel or reference")->check(CLI::IsMember({"parallel", "reference"}));
+  run->add_option("--precision", precision_name, "double, or mixed (float pair arithmetic, double sums)")
+      ->check(CLI::IsMember({"double", "mixed"}));
+  run->add_option("--preset", preset_name,
+                  "draft, balanced or accurate: dt, precision and heat substeps by measured error and cost "
+                  "(docs/tradeoff.md)")
+      ->check(CLI::IsMember({"draft", "balanced", "accurate"}));
   run->add_option("--scale", scale, "multiply the scene's size (lengths and cells) by this whole number")
       ->check(CLI::Range(1, 1000));
   run->add_flag("--quiet", quiet, "no progress display");
@@ -140,6 +149,8 @@ int main(int argc, char** argv) {
   info->add_option("scene", info_path, "scene file; none: the built-in beam_melt");
   info->add_option("--scale", scale, "multiply the scene's size by this whole number")->check(CLI::Range(1, 1000));
   info->add_option("--memory-limit", memory_option, memory_help)->check(kMemorySize);
+  info->add_option("--preset", preset_name, "draft, balanced or accurate (as for run)")
+      ->check(CLI::IsMember({"draft", "balanced", "accurate"}));
 
   std::string validate_path;
   molten::ValidateOptions validate_options;
@@ -156,6 +167,10 @@ int main(int argc, char** argv) {
   }
   if (threads > 0) omp_set_num_threads(threads);
   if (!path_name.empty()) run_options.path = path_name == "reference" ? molten::Path::reference : molten::Path::parallel;
+  if (!preset_name.empty()) run_options.preset = molten::scene::preset_named(preset_name);
+  if (!precision_name.empty()) {
+    run_options.precision = precision_name == "mixed" ? molten::Precision::mixed : molten::Precision::fp64;
+  }
   run_options.progress = !quiet;
 
   try {
@@ -167,7 +182,8 @@ int main(int argc, char** argv) {
       catch_stop_signals();
       if (molten::run_scene(s, run_options, stdout).stopped_by != 0) return kExitInterrupted;
     } else if (*info) {
-      const molten::scene::Scene s = load(info_path, scale);
+      molten::scene::Scene s = load(info_path, scale);
+      if (run_options.preset) s.preset = run_options.preset;
       const std::optional<molten::MemoryLimit> limit = memory_limit(memory_option);
       if (limit) molten::check_memory(s, molten::estimate_memory(s), *limit);
       molten::print_scene_info(s, stdout);

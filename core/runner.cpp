@@ -21,6 +21,7 @@
 #include "io/xyz.hpp"
 #include "render/png_writer.hpp"
 #include "render/renderer.hpp"
+#include "scene/presets.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace molten {
@@ -234,10 +235,30 @@ void apply_overrides(scene::Scene& scene, const RunOptions& o) {
   if (o.frames_every) scene.outputs.frames_every = *o.frames_every;
   if (o.checkpoint_every) scene.outputs.checkpoint_every = *o.checkpoint_every;
   if (o.path) scene.path = *o.path;
+  if (o.preset) scene.preset = *o.preset;
+  if (o.precision) {
+    if (*o.precision == Precision::mixed && !mixed_precision_covers(scene.model)) {
+      throw std::invalid_argument(
+          "--precision mixed: the mixed-precision kernels cover one material without expansion, with scalar k and "
+          "the full heat sum; scene " + scene.file + " needs double");
+    }
+    scene.integrator.precision = *o.precision;
+  }
 }
 
-RunResult run_scene(const scene::Scene& scene, const RunOptions& options, std::FILE* log) {
-  if (options.memory_limit) check_memory(scene, estimate_memory(scene), *options.memory_limit);
+RunResult run_scene(const scene::Scene& input, const RunOptions& options, std::FILE* log) {
+  if (options.memory_limit) check_memory(input, estimate_memory(input), *options.memory_limit);
+  // A preset's dt comes from the built particles, so after the memory check;
+  // the command line's step counts then count steps of that dt.
+  scene::Scene scene = scene::resolved(input);
+  if (input.preset) {
+    apply_overrides(scene, options);
+    scene.preset.reset();
+    const scene::Numerics n = scene::numerics_of(*input.preset);
+    fmt::print(log, "molten: preset {}: dt = {} x the stability estimate = {:.4g}, {} precision, heat substeps auto\n",
+               scene::to_string(*input.preset), n.dt_fraction, scene.integrator.dt,
+               scene.integrator.precision == Precision::mixed ? "mixed" : "double");
+  }
   Simulation sim = start(scene, options);
   const double psi0 = options.resume ? sim.energies().thermal - sim.ledger().total() : sim.energies().thermal;
   Outputs out(scene, sim, psi0, options.resume.has_value());

@@ -20,6 +20,8 @@ struct RunOptions {
   std::optional<long> thermo_every, frames_every, checkpoint_every;
   std::optional<std::string> resume;  // checkpoint file to continue from
   std::optional<Path> path;
+  std::optional<Precision> precision;  // the parallel kernel's pair arithmetic
+  std::optional<scene::Preset> preset;  // replaces the scene's dt, precision and heat substeps
   bool progress = true;  // a bar on a terminal, plain lines otherwise
   // Refuse, before building anything, a scene whose memory estimate exceeds it (none: no check).
   std::optional<MemoryLimit> memory_limit;

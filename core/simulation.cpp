@@ -71,8 +71,10 @@ Simulation::Simulation(Resuming, ParticleStore store, Box box, PairModel model, 
     throw std::invalid_argument("integrator: with mechanics and heat both off there is nothing to integrate");
   }
   const bool k_column = store_.has_conductivity();
-  features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false}, psi_zero && !heat, k_column);
-  heat_features_ = select_features(kernel_.model(), {false, true, false}, false, k_column);
+  const Precision precision = integrator_.precision;
+  features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false, precision}, psi_zero && !heat,
+                              k_column);
+  heat_features_ = select_features(kernel_.model(), {false, true, false, precision}, false, k_column);
   box_.require_minimum_image(list_.range());
 }
 

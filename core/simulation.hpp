@@ -38,6 +38,7 @@ struct IntegratorSettings {
   int heat_substeps = 1;
   bool mechanics = true;  // integrate x and v (off: particles stay put, only heat flows)
   bool heat = true;       // integrate psi (off: psi is frozen and no heat code runs)
+  Precision precision = Precision::fp64;  // the parallel kernel's pair arithmetic; the reference is always double
 };
 
 // What surrounds the particles: body forces, collision objects, heat sources.

@@ -5,12 +5,13 @@
 #include <cmath>
 #include <unordered_map>
 
+#include "scene/presets.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace molten {
 
 bool validate_scene(const scene::Scene& scene, const ValidateOptions& options, std::FILE* log) {
-  scene::Scene ref_scene = scene, par_scene = scene;
+  scene::Scene ref_scene = scene::resolved(scene), par_scene = scene::resolved(scene);
   ref_scene.path = Path::reference;
   par_scene.path = Path::parallel;
   Simulation ref = scene::build_simulation(ref_scene);

@@ -22,6 +22,12 @@ KernelFeatures select_features(const PairModel& model, KernelRequest request, bo
   f.pairing = model.mixed_pairs() ? Pairing::mixed : Pairing::uniform;
   f.conduction = conduction_for(model, per_particle_conductivity);
   f.heat_weight = model.heat_weight;
+  f.precision = request.precision;
+  if (f.precision == Precision::mixed && (f.extended() || !mixed_precision_covers(model))) {
+    throw std::invalid_argument(
+        "precision = \"mixed\" is compiled for one material without expansion, with uniform k and the full heat "
+        "sum; this model needs double precision");
+  }
   return canonical(f);
 }
 

@@ -18,11 +18,13 @@ struct KernelRequest {
   bool force = true;
   bool heat = true;
   bool energy = false;
+  Precision precision = Precision::fp64;  // mixed: for the plain physics only (features.hpp)
 };
 
 // The canonical feature set for a model and request. `psi_constant_zero` says
 // every psi is zero and stays so (no heat), which lets the kernel skip psi;
-// `per_particle_conductivity` says the store has a k_i column.
+// `per_particle_conductivity` says the store has a k_i column. Throws
+// std::invalid_argument for mixed precision with physics it is not compiled for.
 KernelFeatures select_features(const PairModel& model, KernelRequest request, bool psi_constant_zero,
                                bool per_particle_conductivity = false);
 

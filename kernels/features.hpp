@@ -16,6 +16,10 @@ enum class HeatNorm { per_particle, symmetric };  // 1/n_i, or 2/(n_i + n_j) (ne
 enum class Pairing { uniform, mixed };
 // k_ij of eq. 6.7: the material's k, the harmonic mean of per-particle k_i, or d^T K d / r^2.
 enum class Conduction { uniform, per_particle, tensor };
+// The pair arithmetic: double throughout, or mixed: positions, differences,
+// membership and every sum in double, the pair's potential, weight and heat
+// term in float (docs/tradeoff.md measures what it costs in accuracy).
+enum class Precision { fp64, mixed };
 
 struct KernelFeatures {
   bool force = true;          // forces on particles
@@ -32,12 +36,21 @@ struct KernelFeatures {
   Pairing pairing = Pairing::uniform;
   Conduction conduction = Conduction::uniform;
   HeatWeight heat_weight = HeatWeight::full;
+  // Mixed-precision kernels exist for the plain physics without the energy tally
+  // (energies are always summed by the double kernel): see instantiable().
+  Precision precision = Precision::fp64;
 
   [[nodiscard]] constexpr bool extended() const {
     return pairing != Pairing::uniform || conduction != Conduction::uniform || heat_weight != HeatWeight::full;
   }
   constexpr bool operator==(const KernelFeatures&) const = default;
 };
+
+// Whether the mixed-precision kernels cover a model: one material without
+// expansion, no conductivity tensor, the full heat sum.
+inline bool mixed_precision_covers(const PairModel& model) {
+  return !model.mixed_pairs() && !model.material.conductivity_tensor && model.heat_weight == HeatWeight::full;
+}
 
 // How k_ij is formed for a model whose store has (or lacks) a per-particle k column.
 inline Conduction conduction_for(const PairModel& model, bool per_particle_column) {
@@ -62,16 +75,18 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
   }
   if (f.heat && f.force) f.thermoelastic = true;
   if (!f.thermoelastic) f.validity = Validity::error;
+  if (f.energy) f.precision = Precision::fp64;
   return f;
 }
 
 constexpr bool instantiable(KernelFeatures f) {
   if (!(f.force || f.heat) || canonical(f) != f) return false;
+  if (f.precision == Precision::mixed) return !f.extended();
   return !f.extended() || (f.weight == WeightKind::cubic && f.norm == HeatNorm::per_particle);
 }
 
 // Dense index over the combinations of the fields before `pairing`, for the
-// dispatch table (the extended fields pick one of several such tables).
+// dispatch table (the extended fields and the precision pick one of several such tables).
 inline constexpr std::uint32_t kFeatureCombinations = 768;
 
 constexpr std::uint32_t feature_index(KernelFeatures f) {

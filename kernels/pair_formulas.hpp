@@ -16,36 +16,52 @@
 namespace molten::pair {
 
 // The lengths of one pair's potential and weight: the model's (Constants::geometry),
-// or a mixed material pair's scaled by thermal expansion (at_scale).
-struct Geometry {
-  double r_o = 1.0, r_o2 = 1.0;
-  double r_a = 1.0, inv_width = 1.0;  // cubic weight: 1 / (r_b - r_a)
-  double cutoff2 = 3.0;               // membership: r^2 < cutoff2 (kMembershipTolerance applied)
+// or a mixed material pair's scaled by thermal expansion (at_scale). R is the
+// pair arithmetic's type: double, or float in the mixed-precision kernels.
+template <typename R>
+struct GeometryIn {
+  R r_o = 1, r_o2 = 1;
+  R r_a = 1, inv_width = 1;  // cubic weight: 1 / (r_b - r_a)
+  R cutoff2 = 3;             // membership: r^2 < cutoff2 (kMembershipTolerance applied)
 
   // Eq. 6.15 applied to every length of the pair: r_o, r_a, r_b times s.
-  [[nodiscard]] Geometry at_scale(double s) const {
-    const double s2 = s * s;
+  [[nodiscard]] GeometryIn at_scale(R s) const {
+    const R s2 = s * s;
     return {r_o * s, r_o2 * s2, r_a * s, inv_width / s, cutoff2 * s2};
   }
+  template <typename T>
+  [[nodiscard]] GeometryIn<T> as() const {
+    return {T(r_o), T(r_o2), T(r_a), T(inv_width), T(cutoff2)};
+  }
 };
+using Geometry = GeometryIn<double>;
 
 // Per-step constants derived from a PairModel, so the pair loop does no division
-// by parameters and no parameter lookups.
-struct Constants {
-  double e_o = 1.0;
-  double two_h_e_o = 24.0;        // 2 h e_o: psi_i + psi_j at which e_ij vanishes
-  double inv_2h = 1.0 / 24.0;
-  Geometry geometry;
+// by parameters and no parameter lookups. Always computed in double (from());
+// the mixed-precision kernels use their float copy (as<float>()).
+template <typename R>
+struct ConstantsIn {
+  R e_o = 1;
+  R two_h_e_o = 24;           // 2 h e_o: psi_i + psi_j at which e_ij vanishes
+  R inv_2h = R(1) / 24;
+  GeometryIn<R> geometry;
   int m = 2, n = 4;
-  double inv_n_minus_m = 0.5;     // 1 / (n - m)
-  double mn_over_n_minus_m = 4.0; // m n / (n - m)
-  double geometric_factor = 4.0;  // 4 (seed, symmetric) or 2d (dimension): the factor where k is per pair
-  double heat_factor = 4.0;       // k times the geometric factor (Conduction::uniform)
-  double pair_damping = 0.0;      // gamma of the bond dashpot
-  ConductivityTensor tensor;      // K of Conduction::tensor
+  R inv_n_minus_m = R(0.5);   // 1 / (n - m)
+  R mn_over_n_minus_m = 4;    // m n / (n - m)
+  R geometric_factor = 4;     // 4 (seed, symmetric) or 2d (dimension): the factor where k is per pair
+  R heat_factor = 4;          // k times the geometric factor (Conduction::uniform)
+  R pair_damping = 0;         // gamma of the bond dashpot
+  ConductivityTensor tensor;  // K of Conduction::tensor (double: only the double kernels use it)
 
-  static Constants from(const PairModel& model);
+  static ConstantsIn<double> from(const PairModel& model);
+  template <typename T>
+  [[nodiscard]] ConstantsIn<T> as() const {
+    return {T(e_o),          T(two_h_e_o),          T(inv_2h),       geometry.template as<T>(),
+            m,               n,                     T(inv_n_minus_m), T(mn_over_n_minus_m),
+            T(geometric_factor), T(heat_factor),    T(pair_damping), tensor};
+  }
 };
+using Constants = ConstantsIn<double>;
 
 // The coefficients of one pair of materials (PairModel::material_at), after
 // the mixing rules: what Pairing::mixed gathers per pair.
@@ -71,7 +87,8 @@ inline Geometry geometry_of(double r_o, double r_a, double r_b, double cutoff) {
   return {r_o, r_o * r_o, r_a, 1.0 / (r_b - r_a), cutoff * cutoff * (1.0 - kMembershipTolerance)};
 }
 
-inline Constants Constants::from(const PairModel& model) {
+template <typename R>
+ConstantsIn<double> ConstantsIn<R>::from(const PairModel& model) {
   const Material& p = model.material;
   Constants c;
   c.e_o = p.e_o;
@@ -149,65 +166,73 @@ inline double depth(double psi_i, double psi_j, const Constants& c) {
   return depth(psi_i, psi_j, c.two_h_e_o, c.inv_2h);
 }
 
-struct WeightValue {
-  double w;      // w(r)
-  double dw_dr;  // w'(r)
+template <typename R>
+struct WeightValueIn {
+  R w;      // w(r)
+  R dw_dr;  // w'(r)
 };
+using WeightValue = WeightValueIn<double>;
 
 // Cubic weight, branch-free so it vectorises: t = clamp((r - r_a)/(r_b - r_a), 0, 1),
 // w = 2t^3 - 3t^2 + 1, w' = 6t(t - 1)/(r_b - r_a). w and w' are continuous at both ends.
-inline WeightValue cubic_weight(double r, const Geometry& g) {
-  double t = (r - g.r_a) * g.inv_width;
-  t = t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t);
-  return {1.0 + t * t * (2.0 * t - 3.0), 6.0 * t * (t - 1.0) * g.inv_width};
+template <typename R>
+inline WeightValueIn<R> cubic_weight(R r, const GeometryIn<R>& g) {
+  R t = (r - g.r_a) * g.inv_width;
+  t = t < R(0) ? R(0) : (t > R(1) ? R(1) : t);
+  return {R(1) + t * t * (R(2) * t - R(3)), R(6) * t * (t - R(1)) * g.inv_width};
 }
 
-inline double int_power(double s, int k) {
-  double p = 1.0;
+template <typename R>
+inline R int_power(R s, int k) {
+  R p = 1;
   for (int i = 0; i < k; ++i) p *= s;
   return p;
 }
 
-struct Shape {
-  double phi;          // phi / e_ij = (m s^n - n s^m) / (n - m), s = r_o / r  (eq. 6.13)
-  double dphi_over_r;  // (d phi / dr) / (e_ij r) = m n / (n - m) (s^m - s^n) / r^2
+template <typename R>
+struct ShapeIn {
+  R phi;          // phi / e_ij = (m s^n - n s^m) / (n - m), s = r_o / r  (eq. 6.13)
+  R dphi_over_r;  // (d phi / dr) / (e_ij r) = m n / (n - m) (s^m - s^n) / r^2
 };
+using Shape = ShapeIn<double>;
 
 // The m-n shape per unit depth. The m = 2, n = 4 path needs only r^2:
 // phi = s^4 - 2 s^2, (dphi/dr)/r = 4 (s^2 - s^4) / r^2.
-template <Exponents E>
-inline Shape mn_shape(double r2, double inv_r, const Geometry& g, const Constants& c) {
+template <Exponents E, typename R>
+inline ShapeIn<R> mn_shape(R r2, R inv_r, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
   if constexpr (E == Exponents::m2n4) {
-    const double inv_r2 = 1.0 / r2;
-    const double s2 = g.r_o2 * inv_r2;
-    const double s4 = s2 * s2;
-    return {s4 - 2.0 * s2, 4.0 * (s2 - s4) * inv_r2};
+    const R inv_r2 = R(1) / r2;
+    const R s2 = g.r_o2 * inv_r2;
+    const R s4 = s2 * s2;
+    return {s4 - R(2) * s2, R(4) * (s2 - s4) * inv_r2};
   } else {
-    const double s = g.r_o * inv_r;
-    const double sm = int_power(s, c.m);
-    const double sn = int_power(s, c.n);
-    return {(c.m * sn - c.n * sm) * c.inv_n_minus_m, c.mn_over_n_minus_m * (sm - sn) * inv_r * inv_r};
+    const R s = g.r_o * inv_r;
+    const R sm = int_power(s, c.m);
+    const R sn = int_power(s, c.n);
+    return {(R(c.m) * sn - R(c.n) * sm) * c.inv_n_minus_m, c.mn_over_n_minus_m * (sm - sn) * inv_r * inv_r};
   }
 }
 
-struct PairTerms {
-  double energy;        // U_ij = w(r) e_ij phi(r)
-  double force_over_r;  // (dU/dr) / r = e_ij (w' phi + w phi') / r
+template <typename R>
+struct PairTermsIn {
+  R energy;        // U_ij = w(r) e_ij phi(r)
+  R force_over_r;  // (dU/dr) / r = e_ij (w' phi + w phi') / r
 };
+using PairTerms = PairTermsIn<double>;
 
 // The weighted thermoelastic m-n pair: energy and the exact radial derivative
 // with the depth e held fixed (the force is the gradient at frozen psi).
-template <Exponents E, WeightKind W>
-inline PairTerms pair_terms(double r2, double e, const Geometry& g, const Constants& c) {
+template <Exponents E, WeightKind W, typename R>
+inline PairTermsIn<R> pair_terms(R r2, R e, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
   if constexpr (W == WeightKind::cubic) {
-    const double r = std::sqrt(r2);
-    const double inv_r = 1.0 / r;
-    const WeightValue wv = cubic_weight(r, g);
-    const Shape s = mn_shape<E>(r2, inv_r, g, c);
+    const R r = std::sqrt(r2);
+    const R inv_r = R(1) / r;
+    const WeightValueIn<R> wv = cubic_weight(r, g);
+    const ShapeIn<R> s = mn_shape<E>(r2, inv_r, g, c);
     return {e * wv.w * s.phi, e * (wv.dw_dr * inv_r * s.phi + wv.w * s.dphi_over_r)};
   } else {
-    const double inv_r = E == Exponents::m2n4 ? 0.0 : 1.0 / std::sqrt(r2);
-    const Shape s = mn_shape<E>(r2, inv_r, g, c);
+    const R inv_r = E == Exponents::m2n4 ? R(0) : R(1) / std::sqrt(r2);
+    const ShapeIn<R> s = mn_shape<E>(r2, inv_r, g, c);
     return {e * s.phi, e * s.dphi_over_r};
   }
 }
@@ -217,29 +242,29 @@ inline PairTerms pair_terms(double r2, double e, const Geometry& g, const Consta
 // 0 beyond. It is continuous with its slope at r_o, never attracts (phi' < 0
 // and w' <= 0 there) and vanishes as e_gas -> 0, so the switch at e_ij = 0 is
 // continuous.
-template <Exponents E, WeightKind W>
-inline PairTerms repulsive_terms(double r2, double e_gas, const Geometry& g, const Constants& c) {
-  const double r = std::sqrt(r2);
-  const double inv_r = 1.0 / r;
-  const Shape s = mn_shape<E>(r2, inv_r, g, c);
-  WeightValue wv{1.0, 0.0};
+template <Exponents E, WeightKind W, typename R>
+inline PairTermsIn<R> repulsive_terms(R r2, R e_gas, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
+  const R r = std::sqrt(r2);
+  const R inv_r = R(1) / r;
+  const ShapeIn<R> s = mn_shape<E>(r2, inv_r, g, c);
+  WeightValueIn<R> wv{1, 0};
   if constexpr (W == WeightKind::cubic) wv = cubic_weight(r, g);
-  const double inside = r2 < g.r_o2 ? e_gas : 0.0;
-  const double lifted = s.phi + 1.0;
+  const R inside = r2 < g.r_o2 ? e_gas : R(0);
+  const R lifted = s.phi + R(1);
   return {inside * wv.w * lifted, inside * (wv.dw_dr * inv_r * lifted + wv.w * s.dphi_over_r)};
 }
 
 // The thermoelastic pair under a validity policy (pair_model.hpp, Validity).
 // With `error` the caller guarantees e_ij > 0 (Simulation checks psi < h e_o).
-template <Exponents E, WeightKind W, Validity V>
-inline PairTerms thermoelastic_terms(double r2, double e, const Geometry& g, const Constants& c) {
+template <Exponents E, WeightKind W, Validity V, typename R>
+inline PairTermsIn<R> thermoelastic_terms(R r2, R e, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
   if constexpr (V == Validity::error) {
     return pair_terms<E, W>(r2, e, g, c);
   } else if constexpr (V == Validity::clamp) {
-    return pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, g, c);
+    return pair_terms<E, W>(r2, e > R(0) ? e : R(0), g, c);
   } else {
-    const PairTerms bound = pair_terms<E, W>(r2, e > 0.0 ? e : 0.0, g, c);
-    const PairTerms gas = repulsive_terms<E, W>(r2, e < 0.0 ? -e : 0.0, g, c);
+    const PairTermsIn<R> bound = pair_terms<E, W>(r2, e > R(0) ? e : R(0), g, c);
+    const PairTermsIn<R> gas = repulsive_terms<E, W>(r2, e < R(0) ? -e : R(0), g, c);
     return {bound.energy + gas.energy, bound.force_over_r + gas.force_over_r};
   }
 }
@@ -247,17 +272,20 @@ inline PairTerms thermoelastic_terms(double r2, double e, const Geometry& g, con
 // Pair damping: a dashpot along the bond, scaled by the weight, so the force on
 // i is damping_over_r2 * d with damping_over_r2 = gamma w(r) ((v_j - v_i) . d) / r^2.
 // It opposes relative motion along the bond only, and conserves momentum.
-template <WeightKind W>
-inline double damping_over_r2(double r2, double dv_dot_d, const Geometry& g, const Constants& c) {
-  double w = 1.0;
+template <WeightKind W, typename R>
+inline R damping_over_r2(R r2, R dv_dot_d, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
+  R w = 1;
   if constexpr (W == WeightKind::cubic) w = cubic_weight(std::sqrt(r2), g).w;
   return c.pair_damping * w * dv_dot_d / r2;
 }
 
 // One neighbour's term of the heat sum, eq. 6.7 without its constant factors:
 // (theta_j - theta_i) / r^2. The caller scales the sum by heat_factor / n_i
-// (seed, dimension) or each term by 2 / (n_i + n_j) (symmetric).
-inline double heat_term(double theta_i, double theta_j, double r2) { return (theta_j - theta_i) / r2; }
+// (seed, dimension) or each term by 2 / (n_i + n_j) (symmetric). The difference
+// is always taken in double: in float it would cancel where theta is large and
+// the gradient small.
+template <typename R>
+inline R heat_term(double theta_i, double theta_j, R r2) { return R(theta_j - theta_i) / r2; }
 
 // Scale of the symmetric variant: 2 / (n_i + n_j), so flow i<-j equals minus j<-i.
 inline double symmetric_scale(double n_i, double n_j) { return 2.0 / (n_i + n_j); }

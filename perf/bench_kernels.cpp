@@ -1,6 +1,8 @@
 // The pair kernels on the standard workload's Verlet list:
 //   kernel_parallel/force_heat  molten::ParallelPairKernel, force + heat, energy off (the step's kernel)
 //   kernel_parallel/force       the same with heat off: the cost of heat is the difference
+//   kernel_parallel/force_heat_mixed  the step's kernel in mixed precision (float pair
+//                               arithmetic, double sums); max_rel_*_diff against the double kernel
 //   kernel_reference/force_heat reference::pair_kernel on the same listed pairs (NeighbourSets
 //                               converted from the list); it always computes force, heat, n_i and E_P
 // ns_per_pair counts every listed pair (r < cutoff + skin); ns_per_useful_pair only those
@@ -38,17 +40,30 @@ void pair_counters(benchmark::State& state, const Workload& w, double useful) {
   state.counters["particles_per_s"] = per_second(n);
 }
 
-void kernel_parallel(benchmark::State& state, int cells, int threads, bool heat) {
+void kernel_parallel(benchmark::State& state, int cells, int threads, bool heat, Precision precision) {
   const ScopedThreads guard(threads);
   Workload& w = standard_workload(cells);
   const ParallelPairKernel kernel(w.model);
-  const KernelFeatures features = select_features(w.model, {true, heat, false}, false);
+  const KernelFeatures features = select_features(w.model, {true, heat, false, precision}, false);
   for (auto _ : state) {
     const KernelResult r = kernel(features, w.box, w.list, w.store);
     benchmark::DoNotOptimize(r);
     benchmark::ClobberMemory();
   }
   pair_counters(state, w, sum_n_neighbours(w.store));
+  if (precision == Precision::mixed) {
+    const ParticleStore mixed = w.store;
+    kernel(select_features(w.model, {true, heat, false}, false), w.box, w.list, w.store);
+    double df = 0.0, fmax = 0.0, dh = 0.0, hmax = 0.0;
+    for (std::size_t i = 0; i < w.size(); ++i) {
+      df = std::max(df, (mixed.force(i) - w.store.force(i)).cwiseAbs().maxCoeff());
+      fmax = std::max(fmax, w.store.force(i).cwiseAbs().maxCoeff());
+      dh = std::max(dh, std::abs(mixed.heat_rate[i] - w.store.heat_rate[i]));
+      hmax = std::max(hmax, std::abs(w.store.heat_rate[i]));
+    }
+    state.counters["max_rel_force_diff"] = fmax > 0.0 ? df / fmax : df;
+    state.counters["max_rel_heat_diff"] = hmax > 0.0 ? dh / hmax : dh;
+  }
 }
 
 // Largest |parallel - reference| of the force components and of the heat rate,
@@ -102,8 +117,14 @@ void register_kernel_benchmarks(const Options& options) {
         if (!heat && threads != options.max_threads) continue;
         const std::string name = std::string(heat ? "kernel_parallel/force_heat/" : "kernel_parallel/force/") +
                                  size_tag(cells) + "/" + thread_tag(threads);
-        configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat), options, 0.5);
+        configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat, Precision::fp64),
+                  options, 0.5);
       }
+    }
+    for (const int threads : options.threads) {
+      const std::string name = "kernel_parallel/force_heat_mixed/" + size_tag(cells) + "/" + thread_tag(threads);
+      configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, true, Precision::mixed),
+                options, 0.5);
     }
     // Serial, one allocation per particle: the 2M call takes seconds, still affordable.
     const std::string name = "kernel_reference/force_heat/" + size_tag(cells) + "/serial";

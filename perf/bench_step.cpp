@@ -3,6 +3,7 @@
 // neighbour-list upkeep (displacement check every step, rebuild once a particle
 // moved skin/2, spatial sort every 10th build) amortised over the steps timed.
 //   step/verlet_heat  the step as scenes run it
+//   step/verlet_heat_mixed  the same in mixed precision (Precision::mixed)
 //   step/verlet       heat off (psi frozen, force-only kernel): the work LAMMPS does,
 //                     for perf/lammps_side_by_side.sh; only with --molten_step_force
 //
@@ -22,13 +23,14 @@
 namespace molten::perf {
 namespace {
 
-void whole_step(benchmark::State& state, int cells, int threads, bool heat) {
+void whole_step(benchmark::State& state, int cells, int threads, bool heat, Precision precision) {
   const ScopedThreads guard(threads);
   const Workload& w = standard_workload(cells);
   IntegratorSettings integrator;
   integrator.scheme = Scheme::velocity_verlet;
   integrator.dt = 0.005;
   integrator.heat = heat;
+  integrator.precision = precision;
   Simulation sim(w.store, w.box, w.model, integrator, w.neighbours, Path::parallel);
   const long builds_before = sim.neighbours().builds();
   for (auto _ : state) {
@@ -52,12 +54,16 @@ void register_step_benchmarks(const Options& options) {
     if (cells >= kCells2M && !options.step_2m) continue;
     for (const bool heat : {true, false}) {
       if (!heat && !options.step_force) continue;
-      for (const int threads : options.threads) {
-        const std::string name =
-            std::string(heat ? "step/verlet_heat/" : "step/verlet/") + size_tag(cells) + "/" + thread_tag(threads);
-        auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads, heat);
-        configure(b, options, 0.0);
-        b->Iterations(options.steps);
+      for (const Precision precision : {Precision::fp64, Precision::mixed}) {
+        if (precision == Precision::mixed && !heat) continue;
+        for (const int threads : options.threads) {
+          const std::string kind = !heat ? "step/verlet/" : precision == Precision::mixed ? "step/verlet_heat_mixed/"
+                                                                                          : "step/verlet_heat/";
+          const std::string name = kind + size_tag(cells) + "/" + thread_tag(threads);
+          auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads, heat, precision);
+          configure(b, options, 0.0);
+          b->Iterations(options.steps);
+        }
       }
     }
   }

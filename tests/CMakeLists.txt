@@ -24,6 +24,8 @@ molten_add_test(test_validity SOURCES test_validity.cpp)
 molten_add_test(test_extended_physics SOURCES test_extended_physics.cpp THREADS ${MOLTEN_TEST_THREADS})
 molten_add_test(test_model_physics SOURCES test_model_physics.cpp THREADS 1)
 molten_add_test(test_extremes SOURCES test_extremes.cpp THREADS 1 2)
+molten_add_test(test_precision SOURCES test_precision.cpp THREADS 1 2)
+molten_add_test(test_presets SOURCES test_presets.cpp)
 
 # Robustness (docs/robustness.md): resource limits, and the program under kills and full disks.
 molten_add_test(test_robustness SOURCES test_robustness.cpp)

@@ -15,6 +15,7 @@
 #include "core/builtin_scenes.hpp"
 #include "core/scene/scene_builder.hpp"
 #include "core/scene/scene_reader.hpp"
+#include "scene_errors.hpp"
 #include "scenes_dir.hpp"
 
 namespace molten::scene {
@@ -24,16 +25,7 @@ namespace fs = std::filesystem;
 using molten::testing::ready_scenes;
 using molten::testing::scenes_dir;
 
-// The diagnostics of a scene that must be rejected (none, and a test failure, if it is accepted).
-std::vector<Diagnostic> errors_of(std::string_view text) {
-  try {
-    read_scene_text(text, "test.toml");
-  } catch (const SceneError& e) {
-    return e.diagnostics();
-  }
-  ADD_FAILURE() << "the scene was accepted:\n" << text;
-  return {};
-}
+using molten::testing::errors_of;
 
 // The one diagnostic of a scene with exactly one error.
 Diagnostic only_error(std::string_view text) {

@@ -14,6 +14,9 @@
 
 namespace molten::scene {
 
+// Named speed-accuracy trade-offs (presets.hpp).
+enum class Preset { draft, balanced, accurate };
+
 enum class BodyShape { block, sphere, sheet, data };
 
 struct Body {
@@ -72,6 +75,9 @@ struct Scene {
   Environment environment;
   long steps = 1000;
   Path path = Path::parallel;
+  // A named speed-accuracy trade-off (presets.hpp) not yet applied: it sets dt
+  // from the stability estimate, which needs the particles built (resolved()).
+  std::optional<Preset> preset;
   Outputs outputs;
 };
 

@@ -360,7 +360,9 @@ Scene read(const toml::table& root, const std::string& file) {
   const std::vector<TableReader> sources = top.tables("source");
   for (std::size_t k = 0; k < sources.size(); ++k) read_source(sources[k], s, k);
 
+  bool substeps_given = false;
   if (auto h = top.table("heat")) {
+    substeps_given = h->has("substeps");
     s.integrator.heat = h->boolean("enabled", true);
     s.environment.heat.dissipation = h->number("dissipation", 0.0, Range::non_negative());
     if (const toml::node* sub = h->node("substeps"); sub != nullptr && sub->is_string()) {
@@ -390,6 +392,25 @@ Scene read(const toml::table& root, const std::string& file) {
                               : Scheme::symplectic_euler;
     s.integrator.mechanics = r->boolean("mechanics", true);
     s.path = r->choice("path", "parallel", {"parallel", "reference"}) == "parallel" ? Path::parallel : Path::reference;
+    if (r->has("preset")) {
+      const std::string name = r->choice("preset", "balanced", {"draft", "balanced", "accurate"});
+      s.preset = name == "draft" ? Preset::draft : name == "accurate" ? Preset::accurate : Preset::balanced;
+      for (const char* key : {"dt", "precision"}) {
+        if (r->has(key)) r->error(key, std::string("a preset sets ") + key, "give the preset or " + std::string(key) + ", not both");
+      }
+      if (substeps_given) {
+        r->error("preset", "a preset sets the heat substeps", "remove [heat] substeps or the preset");
+      }
+    }
+    if (r->choice("precision", "double", {"double", "mixed"}) == "mixed") {
+      if (mixed_precision_covers(s.model)) {
+        s.integrator.precision = Precision::mixed;
+      } else {
+        r->error("precision", "mixed precision is compiled for one material without expansion, with scalar k and "
+                              "the full heat sum",
+                 "use precision = \"double\" for this scene");
+      }
+    }
     r->finish();
   }
   if (auto n = top.table("neighbours")) {

@@ -1,7 +1,8 @@
 #pragma once
 // The parallel kernels by feature set. The table is split by the force, heat,
 // damping and validity fields across translation units so their instantiations
-// compile in parallel; within a slice, the extended fields pick one of twelve tables.
+// compile in parallel; within a slice, the extended fields pick one of twelve tables,
+// and mixed precision a thirteenth.
 
 #include "kernels/parallel/pair_kernel.hpp"
 

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -11,6 +12,31 @@
 #include "kernels/parallel/pair_kernel.hpp"
 
 namespace molten::parallel {
+
+namespace detail {
+
+// The constants in the pair arithmetic's type: the caller's own for double
+// (a reference: a copy, even loop-invariant, slows GCC 12's vectorised loop),
+// a float copy for mixed precision.
+template <typename R>
+decltype(auto) constants_in(const pair::Constants& c) {
+  if constexpr (std::is_same_v<R, double>) {
+    return (c);
+  } else {
+    return c.template as<R>();
+  }
+}
+
+// A pair's lengths in the arithmetic's type. Mixed precision runs only uniform
+// pairs (instantiable()), whose lengths are the model's.
+inline const pair::Geometry& geometry_in(const pair::PairCoefficients& pc, const pair::Constants&) {
+  return pc.geometry;
+}
+inline const pair::GeometryIn<float>& geometry_in(const pair::PairCoefficients&, const pair::ConstantsIn<float>& c) {
+  return c.geometry;
+}
+
+}  // namespace detail
 
 template <KernelFeatures F>
 KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
@@ -24,6 +50,10 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
   // Membership and the smooth heat weight need the pair's lengths; mixed pairs
   // read them (and the depth) from the table, scaled by expansion at their psi.
   constexpr bool reads_psi = F.thermoelastic || mixed;
+  // The pair's potential, weight and heat term are computed in R; differences,
+  // membership and the sums stay in double.
+  using R = std::conditional_t<F.precision == Precision::mixed, float, double>;
+  decltype(auto) c_r = detail::constants_in<R>(c);
 
   const std::size_t n = s.size();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
@@ -77,17 +107,19 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
         if constexpr (mixed) mixed_pc = pair::coefficients_at(table_i[material[j]], psi_i, psi[j]);
         const pair::PairCoefficients& pc = mixed ? mixed_pc : uniform_pc;
         const bool inside = r2 < pc.geometry.cutoff2;
-        double weight = 1.0;  // of the heat term and of n_i
-        if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2), pc.geometry).w;
+        const pair::GeometryIn<R>& g = detail::geometry_in(pc, c_r);
+        const R r2_r = static_cast<R>(r2);
+        R weight = 1;  // of the heat term and of n_i
+        if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2_r), g).w;
         members += inside ? weight : 0.0;
         if constexpr (F.force) {
           const double e = reads_psi ? pair::depth(psi_i, psi[j], pc.two_h_e_o, pc.inv_2h) : c.e_o;
-          const pair::PairTerms t =
-              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, pc.geometry, c);
-          double f_over_r = t.force_over_r;
+          const pair::PairTermsIn<R> t =
+              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2_r, static_cast<R>(e), g, c_r);
+          R f_over_r = t.force_over_r;
           if constexpr (F.damping) {
             const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
-            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, pc.geometry, c);
+            f_over_r += pair::damping_over_r2<F.weight>(r2_r, static_cast<R>(dv_dot_d), g, c_r);
           }
           const double fr = inside ? f_over_r : 0.0;
           fxi += fr * dx;
@@ -96,11 +128,11 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
           if constexpr (F.energy) energy_i += inside ? 0.5 * t.energy : 0.0;
         }
         if constexpr (F.heat) {
-          double g = weight * pair::heat_term(theta_i, theta[j], r2);
-          if constexpr (symmetric) g *= pair::symmetric_scale(n_i, n_nb[j]);
-          if constexpr (per_particle_k) g *= pair::harmonic_mean(k_i, k_col[j]);
-          if constexpr (tensor_k) g *= c.tensor.along(dx, dy, dz) / r2;
-          heat += inside ? g : 0.0;
+          double g_ij = weight * pair::heat_term(theta_i, theta[j], r2_r);
+          if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, n_nb[j]);
+          if constexpr (per_particle_k) g_ij *= pair::harmonic_mean(k_i, k_col[j]);
+          if constexpr (tensor_k) g_ij *= c.tensor.along(dx, dy, dz) / r2;
+          heat += inside ? g_ij : 0.0;
         }
       }
       if constexpr (F.force) {
@@ -180,8 +212,17 @@ KernelFn by_conduction(KernelFeatures f) {
   return nullptr;
 }
 
+constexpr KernelFeatures mixed_precision_fields() {
+  KernelFeatures x;
+  x.precision = Precision::mixed;
+  return x;
+}
+
 template <bool Force, bool Heat, bool Damping, Validity V>
 KernelFn find_in_slice(KernelFeatures f) {
+  if (f.precision == Precision::mixed) {
+    return f.extended() ? nullptr : find_in_table<Force, Heat, Damping, V, mixed_precision_fields()>(f);
+  }
   if (f.pairing == Pairing::mixed) return by_conduction<Force, Heat, Damping, V, Pairing::mixed>(f);
   return by_conduction<Force, Heat, Damping, V, Pairing::uniform>(f);
 }
