@@ -1,5 +1,6 @@
 #include "integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -12,16 +13,18 @@ const char* to_string(Scheme s) {
 
 namespace {
 
-// v += dt_kick (F/m + g - drag v), then, with Drift, x += dt_drift v.
+// v += dt_kick (F/m + g - drag v), then, with Drift, x += dt_drift v; returns
+// the largest |v|^2 of the drift (0 without).
 template <bool Drift>
-void kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
+double kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
   const std::size_t n = s.size();
   double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
   const double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *m = s.mass.data();
   const double gx = dt_kick * body.gravity[0], gy = dt_kick * body.gravity[1], gz = dt_kick * body.gravity[2];
   const double keep = 1.0 - dt_kick * body.drag;
-#pragma omp parallel for simd schedule(static)
+  double v2_max = 0.0;
+#pragma omp parallel for simd schedule(static) reduction(max : v2_max)
   for (std::size_t i = 0; i < n; ++i) {
     const double a = dt_kick / m[i];
     vx[i] = keep * vx[i] + a * fx[i] + gx;
@@ -31,16 +34,18 @@ void kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyForc
       x[i] += dt_drift * vx[i];
       y[i] += dt_drift * vy[i];
       z[i] += dt_drift * vz[i];
+      v2_max = std::max(v2_max, vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
     }
   }
+  return v2_max;
 }
 
 }  // namespace
 
 void kick(ParticleStore& s, double dt, const BodyForces& body) { kick_impl<false>(s, dt, 0.0, body); }
 
-void kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
-  kick_impl<true>(s, dt_kick, dt_drift, body);
+double kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
+  return kick_impl<true>(s, dt_kick, dt_drift, body);
 }
 
 void heat_euler(ParticleStore& s, double dt) {

@@ -26,8 +26,9 @@ struct BodyForces {
 
 // v += dt (F / m + g - drag v).
 void kick(ParticleStore& s, double dt, const BodyForces& body);
-// The kick with dt_kick, then x += dt_drift v, in one pass.
-void kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body);
+// The kick with dt_kick, then x += dt_drift v, in one pass. Returns the
+// largest |v|^2 of the drift, for the blow-up check of Simulation::step.
+double kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body);
 // psi += dt d psi / dt: forward Euler on eq. 6.6.
 void heat_euler(ParticleStore& s, double dt);
 

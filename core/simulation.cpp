@@ -1,5 +1,7 @@
 #include "simulation.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -11,11 +13,19 @@ namespace molten {
 const char* to_string(Path p) { return p == Path::parallel ? "parallel" : "reference"; }
 
 NonFiniteError::NonFiniteError(long step_, const NonFinite& what)
-    : std::runtime_error("non-finite " + what.quantity + " (" + std::to_string(what.value) + ") of particle id " +
+    : NonFiniteError("non-finite " + what.quantity + " (" + std::to_string(what.value) + ") of particle id " +
                          std::to_string(what.id) + " at step " + std::to_string(step_) +
-                         " (step 0 is the initial state); check the time step against the stability estimate and look for overlapping particles"),
-      step(step_),
-      where(what) {}
+                         " (step 0 is the initial state); check the time step against the stability estimate and look for overlapping particles",
+                     step_, what) {}
+
+NonFiniteError::NonFiniteError(const std::string& message, long step_, const NonFinite& what)
+    : std::runtime_error(message), step(step_), where(what) {}
+
+UnstableError::UnstableError(long step_, const NonFinite& what, double dt, double dt_estimate)
+    : NonFiniteError(fmt::format("unstable: particle id {} moved {:.3g} r_o in one step at step {}, more than {} r_o "
+                                 "(dt = {:.4g}, stability estimate {:.4g} at the step's start): reduce dt",
+                                 what.id, what.value, step_, kMaxDriftPerStep, dt, dt_estimate),
+                     step_, what) {}
 
 ValidityError::ValidityError(long step_, ParticleId id_, double psi, double limit)
     : std::runtime_error("particle id " + std::to_string(id_) + " reached psi = " + std::to_string(psi) +
@@ -128,11 +138,13 @@ void Simulation::evaluate(KernelFeatures features) {
 }
 
 void Simulation::step() {
+  if (integrator_.heat && !heat_step_checked_) check_heat_step();
+  heat_step_checked_ = true;
   const double dt = integrator_.dt;
   const bool verlet = integrator_.scheme == Scheme::velocity_verlet;
   const BodyForces& body = environment_.body;
   if (integrator_.mechanics) {
-    kick_drift(store_, verlet ? 0.5 * dt : dt, dt, body);
+    check_drift(kick_drift(store_, verlet ? 0.5 * dt : dt, dt, body));
     resolve_contacts(store_, environment_.objects, time_ + dt, environment_.particle_radius);
     if (path_ == Path::parallel) list_.update(store_, box_);
   }
@@ -170,6 +182,50 @@ void Simulation::check_validity(long step) const {
     if (psi[i] >= limit[material[i]] && i < first) first = i;
   }
   if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], validity_limits_[material[first]]);
+}
+
+void Simulation::check_drift(double largest_v2) const {
+  // Past the stability limit the energy grows for several steps before
+  // anything overflows, and near the limit it may never overflow: particles
+  // fly through each other with huge but finite speeds. The drift's speed is
+  // the first sign, and the kick already has it.
+  const PairModel& m = kernel_.model();
+  double r_o = std::numeric_limits<double>::infinity();
+  for (std::size_t a = 0; a < m.material_count(); ++a) r_o = std::min(r_o, m.material_at(a).r_o);
+  const double dt = integrator_.dt, limit = kMaxDriftPerStep * r_o;
+  if (!(largest_v2 * dt * dt > limit * limit)) return;  // a NaN speed is check_finite's
+  std::size_t fastest = 0;
+  for (std::size_t i = 1; i < store_.size(); ++i) {
+    if (store_.velocity(i).squaredNorm() > store_.velocity(fastest).squaredNorm()) fastest = i;
+  }
+  // The estimate at the step's start: the drift taken back.
+  ParticleStore before = store_;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    before.x[i] -= dt * before.vx[i];
+    before.y[i] -= dt * before.vy[i];
+    before.z[i] -= dt * before.vz[i];
+  }
+  NeighbourList list(m.cutoff(), {list_.settings().skin, 0});
+  list.build(before, box_);
+  const double estimate = estimate_stability(before, box_, m, list).dt_mechanics;
+  const double moved = dt * store_.velocity(fastest).norm();
+  throw UnstableError(step_ + 1, NonFinite{fastest, store_.id[fastest], "displacement", moved / r_o}, dt, estimate);
+}
+
+void Simulation::check_heat_step() const {
+  // A substep h above dt_heat_diverges grows every field, by |1 - h lambda_max|
+  // > 1 per substep. Between dt_heat and that bound it may hold (dt_heat comes
+  // from an upper bound on lambda_max), so it runs. Checked once: the bound
+  // moves with the geometry only, and auto substeps sit at 0.9 dt_heat.
+  const StabilityEstimate e = stability();
+  const double h = integrator_.dt / integrator_.heat_substeps;
+  if (!(h > e.dt_heat_diverges)) return;
+  throw std::invalid_argument(
+      fmt::format("integrator: the heat substep dt / S = {:.4g} / {} diverges: it is {:.3g} times 2 / (the largest "
+                  "c_i sum_j a_ij) = {:.4g}, above which every explicit heat step grows (stability estimate {:.4g}); "
+                  "use [heat] substeps = \"auto\" ({} here) or lower dt",
+                  integrator_.dt, integrator_.heat_substeps, h / e.dt_heat_diverges, e.dt_heat_diverges, e.dt_heat,
+                  e.heat_substeps_for(integrator_.dt)));
 }
 
 void Simulation::check_separations() const {

@@ -13,6 +13,10 @@
 //   7. stop with NonFiniteError if any x, v, F, psi or dpsi/dt is not finite (also checked
 //      after the first evaluation, as step 0, so a bad initial state names its own particle)
 // The stored F, dpsi/dt and n_i therefore always belong to the current (x, psi).
+// Two checks catch a time step far past the stability estimate before it turns
+// non-finite: after the drift (1.), UnstableError when it moved a particle more
+// than kMaxDriftPerStep r_o (the step is abandoned there); and the first step
+// refuses a heat substep dt/S above dt_heat_diverges, where every field grows.
 
 #include <stdexcept>
 #include <string>
@@ -77,6 +81,23 @@ class NonFiniteError : public std::runtime_error {
   NonFiniteError(long step, const NonFinite& what);
   long step;
   NonFinite where;
+
+ protected:
+  NonFiniteError(const std::string& message, long step, const NonFinite& what);
+};
+
+// One step may move a particle at most this many r_o (the smallest material's).
+// A longer step jumps across the repulsive wall (from r_o to r_o / 2 the m = 2,
+// n = 4 pair rises from -e to 8 e) and past the contact radius r_o / 2, so no
+// collision is resolved. Legitimate runs stay far below it (docs/tradeoff.md).
+inline constexpr double kMaxDriftPerStep = 0.5;
+
+// A blow-up caught while still finite: `where` names the particle, with
+// quantity "displacement" and its value in r_o. A NonFiniteError, so it is
+// handled as one (exit code 4, nothing written after it).
+class UnstableError : public NonFiniteError {
+ public:
+  UnstableError(long step, const NonFinite& what, double dt, double dt_estimate);
 };
 
 // A particle reached psi >= h e_o under the `error` validity policy.
@@ -125,6 +146,8 @@ class Simulation {
   void check_finite() const;
   void check_separations() const;  // no pair of the initial state closer than kMinStartSeparation r_o
   void check_validity(long step) const;  // the `error` policy's psi < h e_o
+  void check_drift(double largest_v2) const;  // a drift by dt |v| within kMaxDriftPerStep r_o
+  void check_heat_step() const;               // dt / S below dt_heat_diverges
 
   ParticleStore store_;
   Box box_;
@@ -141,6 +164,7 @@ class Simulation {
   long step_ = 0;
   double time_ = 0.0;
   double last_potential_ = 0.0;
+  bool heat_step_checked_ = false;  // check_heat_step runs on this object's first step
 };
 
 }  // namespace molten

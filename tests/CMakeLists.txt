@@ -26,10 +26,16 @@ molten_add_test(test_model_physics SOURCES test_model_physics.cpp THREADS 1)
 molten_add_test(test_extremes SOURCES test_extremes.cpp THREADS 1 2)
 molten_add_test(test_precision SOURCES test_precision.cpp THREADS 1 2)
 molten_add_test(test_presets SOURCES test_presets.cpp)
+molten_add_test(test_stability_extremes SOURCES test_stability_extremes.cpp THREADS 1 2)
+# One thread: 108 particles are too few to share; on the loaded 2-core machine
+# two threads spun at the barriers of the 1e5 small steps for 67 s of CPU, against 1.4 s.
+molten_add_test(test_nve_drift SOURCES test_nve_drift.cpp THREADS 1)
 
 # Robustness (docs/robustness.md): resource limits, and the program under kills and full disks.
 molten_add_test(test_robustness SOURCES test_robustness.cpp)
 add_test(NAME fault_injection
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fault_injection.sh $<TARGET_FILE:molten> ${PROJECT_SOURCE_DIR}/scenes)
 set_tests_properties(fault_injection PROPERTIES TIMEOUT 300)
+# A run far past its stable time step (docs/tradeoff.md, "Stability at the extremes").
+add_test(NAME blowup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blowup_test.sh $<TARGET_FILE:molten>)
 add_subdirectory(fuzz)

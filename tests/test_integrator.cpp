@@ -52,20 +52,27 @@ TEST(Integrator, InvalidSettingsAreRefused) {
 }
 
 TEST(Integrator, MechanicalStabilityEstimateOfPerfectLattice) {
-  // FCC at r_o, m = 2, n = 4: 12 bonds of stiffness |phi''| = 8 e_o / r_o^2 plus 6
-  // second-shell bonds; Gershgorin gives omega^2 <= 2 sum kappa / m.
+  // FCC at r_o, m = 2, n = 4: each bond's stiffness is |U''| + |U'| / r of the
+  // weighted U = w phi. The 12 first-shell bonds sit at r_a, where phi' = 0,
+  // phi'' = 8 e_o / r_o^2 and the weight adds its curvature -6 / (r_b - r_a)^2
+  // times phi = -e_o; 6 second-shell bonds at sqrt(2) r_o. Gershgorin gives
+  // omega^2 <= 2 sum kappa / m.
   LatticeSpec spec;
   spec.cells = {4, 4, 4};
   ParticleStore store;
   add_lattice(store, spec);
   const Simulation sim(store, lattice_box(spec), PairModel{}, IntegratorSettings{});
   const StabilityEstimate est = sim.stability();
-  const double r = std::sqrt(2.0), s2 = 0.5, s4 = 0.25;
-  const double t = (r - 1.0) / (std::sqrt(3.0) - 1.0);
-  const double w = 1.0 + t * t * (2.0 * t - 3.0);
-  const double second_shell = w * (std::abs(8.0 * (5.0 * s4 - 3.0 * s2)) + std::abs(8.0 * (s2 - s4))) / (2.0 * 2.0);
-  const double omega2 = 2.0 * (12.0 * 8.0 + 6.0 * second_shell);
+  const double width = std::sqrt(3.0) - 1.0;
+  const double first_shell = 8.0 + 6.0 / (width * width);
+  const double r = std::sqrt(2.0), s2 = 0.5, s4 = 0.25, t = (r - 1.0) / width;
+  const double w = 1.0 + t * t * (2.0 * t - 3.0), dw = 6.0 * t * (t - 1.0) / width;
+  const double ddw = (12.0 * t - 6.0) / (width * width);
+  const double phi = s4 - 2.0 * s2, dphi = 4.0 * (s2 - s4) / r, ddphi = 4.0 * (5.0 * s4 - 3.0 * s2) / (r * r);
+  const double second_shell = std::abs(ddw * phi + 2.0 * dw * dphi + w * ddphi) + std::abs(dw * phi + w * dphi) / r;
+  const double omega2 = 2.0 * (12.0 * first_shell + 6.0 * second_shell);
   EXPECT_NEAR(est.dt_mechanics, 2.0 / std::sqrt(omega2), 1e-12);
+  EXPECT_NEAR(est.dt_mechanics, 0.0872, 1e-4);
 }
 
 }  // namespace

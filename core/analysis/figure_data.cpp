@@ -28,7 +28,8 @@ void potentials() {
   std::printf("\n");
   for (double r = 0.75; r <= 1.9 + 1e-9; r += 0.005) {
     std::printf("%.4f", r);
-    for (int e = 1; e <= 14; ++e) {
+    for (int k = 1; k <= 14; ++k) {
+      const double e = k;  // pair_terms takes the depth in the type of r^2
       const double u = r * r < c.geometry.cutoff2
                            ? pair::pair_terms<Exponents::m2n4, WeightKind::cubic>(r * r, e, c.geometry, c).energy
                            : 0.0;
