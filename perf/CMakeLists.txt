@@ -7,3 +7,7 @@ target_link_libraries(molten_bench PRIVATE molten::core benchmark::benchmark mol
 # molten_workload: the standard workload as a LAMMPS data file (perf/lammps_side_by_side.sh).
 add_executable(molten_workload tools/write_workload.cpp workload.cpp)
 target_link_libraries(molten_workload PRIVATE molten::core molten::flags)
+
+# molten_tradeoff: the speed-accuracy study of docs/tradeoff.md (perf/tradeoff_study.sh).
+add_executable(molten_tradeoff tools/tradeoff_study.cpp)
+target_link_libraries(molten_tradeoff PRIVATE molten::core molten::flags)

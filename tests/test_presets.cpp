@@ -99,10 +99,13 @@ TEST(Presets, ApplyingSetsDtFromTheEstimateAndKeepsTimes) {
   EXPECT_GT(numerics_of(Preset::balanced).dt_fraction, numerics_of(Preset::accurate).dt_fraction);
 }
 
-TEST(Presets, DraftFallsBackToDoubleWhereMixedDoesNotCover) {
-  Scene s = read_scene_text(std::string(kBlock) + "[[material]]\nname = \"other\"\ne_o = 2.0\n", "t");
-  s.preset = Preset::draft;
-  EXPECT_EQ(resolved(s).integrator.precision, Precision::fp64);
+TEST(Presets, MixedKnobFallsBackToDoubleWhereItDoesNotCover) {
+  Scene one = read_scene_text(kBlock, "t");
+  apply_numerics(one, {0.3, Precision::mixed, true});
+  EXPECT_EQ(one.integrator.precision, Precision::mixed);
+  Scene two = read_scene_text(std::string(kBlock) + "[[material]]\nname = \"other\"\ne_o = 2.0\n", "t");
+  apply_numerics(two, {0.3, Precision::mixed, true});
+  EXPECT_EQ(two.integrator.precision, Precision::fp64);
 }
 
 TEST(Presets, CommandLineOverrides) {

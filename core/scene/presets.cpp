@@ -25,10 +25,11 @@ std::optional<Preset> preset_named(std::string_view name) {
 }
 
 // The fractions are where docs/tradeoff.md's study puts each preset on the
-// error-cost front of beam_melt and heat_bar.
+// error-cost front of beam_melt, heat_bar and nve_block. Every preset is
+// double: mixed precision was measured no faster (docs/tradeoff.md).
 Numerics numerics_of(Preset p) {
   switch (p) {
-    case Preset::draft: return {0.4, Precision::mixed, true};
+    case Preset::draft: return {0.4, Precision::fp64, true};
     case Preset::balanced: return {0.2, Precision::fp64, true};
     case Preset::accurate: return {0.1, Precision::fp64, true};
   }

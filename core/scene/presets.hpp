@@ -1,7 +1,7 @@
 #pragma once
 // Named trade-offs of speed against accuracy: a preset fixes the time step as
 // a fraction of the stability estimate, the pair arithmetic's precision and
-// the heat substeps. docs/tradeoff.md measures each one's error and cost
+// the heat substeps (the study program sets the same knobs one by one). docs/tradeoff.md measures each one's error and cost
 // (perf/tradeoff_study.sh) and says where the fractions come from.
 
 #include <optional>
