@@ -192,15 +192,9 @@ class Progress {
 Simulation start(const scene::Scene& scene, const RunOptions& options) {
   if (!options.resume) return scene::build_simulation(scene);
   io::Checkpoint cp = io::read_checkpoint(*options.resume);
-  if (cp.scene != scene.name) {
-    throw std::invalid_argument("checkpoint " + *options.resume + " was written by scene \"" + cp.scene +
-                                "\", not \"" + scene.name + "\"");
-  }
-  if (cp.dt != scene.integrator.dt) {
-    throw std::invalid_argument(fmt::format("checkpoint {} was written with dt = {}, the scene has dt = {}",
-                                            *options.resume, cp.dt, scene.integrator.dt));
-  }
   const scene::Built built = scene::build_particles(scene);
+  // Before anything indexes by material or builds lists from the saved state.
+  io::validate_against(cp, scene, built.store, *options.resume);
   IntegratorSettings integrator = scene.integrator;
   if (scene.auto_heat_substeps) {
     integrator.heat_substeps = scene::build_simulation(scene).stability().heat_substeps_for(integrator.dt);

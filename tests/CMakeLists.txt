@@ -39,3 +39,5 @@ set_tests_properties(fault_injection PROPERTIES TIMEOUT 300)
 # A run far past its stable time step (docs/tradeoff.md, "Stability at the extremes").
 add_test(NAME blowup COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/blowup_test.sh $<TARGET_FILE:molten>)
 add_subdirectory(fuzz)
+# Planted bugs the sanitizer builds must report (scripts/sanitize.sh); not tests.
+add_subdirectory(sanitizer_canary)

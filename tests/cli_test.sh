@@ -47,6 +47,44 @@ expect 2 "missing scene file" "$molten" run "$work/none.toml" --quiet
 expect 2 "bad command-line value" "$molten" run "$scenes/heat_bar.toml" --threads 0
 printf 'not a checkpoint\n' >"$work/fake.ckpt"
 expect 3 "foreign checkpoint is refused" "$molten" run "$scenes/heat_bar.toml" --resume "$work/fake.ckpt" --quiet
+# A well-formed checkpoint whose contents do not fit the scene: same name, dt,
+# particle count and heat ledger, but half of its particles are of a second material.
+cat >"$work/two_materials.toml" <<'EOF'
+name = "heat_bar"
+[[material]]
+name = "bar"
+[[material]]
+name = "other"
+[[body]]
+material = "bar"
+cells = [20, 3, 3]
+[[body]]
+material = "other"
+cells = [20, 3, 3]
+origin = [30.0, 0.0, 0.0]
+[box]
+lo = [-5.0, 0.0, 0.0]
+hi = [62.0, 4.242640687119285, 4.242640687119285]
+periodic = [false, true, true]
+[[object]]
+name = "heater"
+shape = "plane"
+normal = [1.0, 0.0, 0.0]
+collides = false
+[object.heat]
+temperature = 1.0
+conductance = 20.0
+[run]
+dt = 0.02
+mechanics = false
+EOF
+two_ckpt="$work/two/checkpoints/step-000000000.ckpt"
+expect 0 "a checkpoint of a two-material scene" "$molten" run "$work/two_materials.toml" --steps 0 --out "$work/two" --quiet
+expect 2 "a checkpoint that does not fit the scene is refused" "$molten" run "$scenes/heat_bar.toml" \
+  --resume "$two_ckpt" --out "$work/misfit" --quiet
+check "the refusal names the file, the particle and the material index" \
+  grep -q "checkpoint $two_ckpt: particle id [0-9]* has material index 1, the scene has 1 material$" "$work/err"
+check "nothing is written for a checkpoint that does not fit" test ! -e "$work/misfit"
 
 # Out-of-range values are usage errors that name the option, never crashes or silent clamps.
 refused() {  # refused OPTION-NAME-IN-MESSAGE ARGS...: exit 2, and the message names the option

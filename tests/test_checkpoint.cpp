@@ -1,13 +1,19 @@
-// Checkpoints: round trip, bitwise resume, and refusal of damaged or foreign files.
+// Checkpoints: round trip, bitwise resume, refusal of damaged or foreign files,
+// and of contents that do not fit the scene resumed with.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <limits>
 
 #include "io/checkpoint.hpp"
 #include "io/parse_error.hpp"
+#include "runner.hpp"
 #include "scene/scene_builder.hpp"
 #include "scene/scene_reader.hpp"
 #include "small_scenes.hpp"
@@ -114,6 +120,159 @@ TEST_F(Checkpoints, DamagedOrForeignFilesAreRefused) {
   newer[8] = 9;  // format version 9
   expect_refused(write("newer.ckpt", newer), "format version 9");
   EXPECT_NO_THROW(io::read_checkpoint(good));
+}
+
+// A checkpoint of `state` written to dir/name, read back, and checked against `scene`.
+void validate_file(const fs::path& dir, const std::string& name, const scene::Scene& scene, const RunState& state) {
+  const fs::path path = dir / name;
+  io::write_checkpoint(path, {scene.name, scene.integrator.dt, state});
+  io::validate_against(io::read_checkpoint(path), scene, scene::build_particles(scene).store, path);
+}
+
+// Refused with an E whose message names the file and holds `words`.
+template <class E>
+void expect_misfit(const fs::path& dir, const std::string& name, const scene::Scene& scene, const RunState& state,
+                   const std::string& words) {
+  try {
+    validate_file(dir, name, scene, state);
+    ADD_FAILURE() << name << ": expected to be refused (" << words << ")";
+  } catch (const E& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(words), std::string::npos) << name << ": " << what;
+    EXPECT_NE(what.find((dir / name).string()), std::string::npos) << name << ": " << what;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << name << ": refused with the wrong kind of error: " << e.what();
+  }
+}
+
+TEST_F(Checkpoints, ContentsThatDoNotFitTheSceneAreRefused) {
+  Simulation sim = make();
+  sim.run(25);
+  const RunState good = sim.state();
+  const std::size_t i = 17;
+  const std::string id = "particle id " + std::to_string(good.store.id[i]);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const auto changed = [&](const std::function<void(RunState&)>& change) {
+    RunState s = good;
+    change(s);
+    return s;
+  };
+  using Misfit = std::invalid_argument;  // exit 2, like a checkpoint of another scene
+  using Damage = io::ParseError;         // exit 3, a damaged checkpoint
+  expect_misfit<Misfit>(dir_, "material.ckpt", scene_, changed([&](RunState& s) { s.store.material[i] = 5; }),
+                        id + " has material index 5, the scene has 1 material");
+  expect_misfit<Damage>(dir_, "negative-material.ckpt", scene_,
+                        changed([&](RunState& s) { s.store.material[i] = -1; }), id + " has material index -1");
+  for (const double mass : {0.0, -1.0, nan, inf}) {
+    expect_misfit<Damage>(dir_, "mass.ckpt", scene_, changed([&](RunState& s) { s.store.mass[i] = mass; }),
+                          id + " has mass");
+  }
+  expect_misfit<Damage>(dir_, "psi.ckpt", scene_, changed([&](RunState& s) { s.store.psi[i] = nan; }),
+                        id + " has psi nan");
+  expect_misfit<Damage>(dir_, "position.ckpt", scene_, changed([&](RunState& s) { s.store.y[i] = -inf; }),
+                        id + " has position y -inf");
+  expect_misfit<Damage>(dir_, "built.ckpt", scene_, changed([&](RunState& s) { s.built_z[i] = nan; }),
+                        id + " has neighbour-list build position z nan");
+  expect_misfit<Damage>(dir_, "twice.ckpt", scene_,
+                        changed([&](RunState& s) { s.store.id[i + 1] = s.store.id[i]; }), id + " appears twice");
+  expect_misfit<Misfit>(dir_, "foreign-id.ckpt", scene_, changed([&](RunState& s) { s.store.id[i] = 100000; }),
+                        "particle id 100000 is not one of the scene's (ids 0 to 863)");
+  expect_misfit<Misfit>(dir_, "count.ckpt", scene_, changed([](RunState& s) {
+                          const std::size_t n = s.store.size() - 1;
+                          s.store.resize(n);
+                          s.built_x.resize(n), s.built_y.resize(n), s.built_z.resize(n);
+                        }),
+                        "holds 863 particles, the scene has 864");
+  expect_misfit<Misfit>(dir_, "ledger.ckpt", scene_, changed([](RunState& s) { s.ledger.pop_back(); }),
+                        "its heat ledger has 3 entries, the scene's has 4");
+  expect_misfit<Damage>(dir_, "ledger-nan.ckpt", scene_, changed([&](RunState& s) { s.ledger[1] = nan; }),
+                        "heat-ledger entry 1 is nan");
+  expect_misfit<Damage>(dir_, "step.ckpt", scene_, changed([](RunState& s) { s.step = -3; }), "step -3 is negative");
+  EXPECT_NO_THROW(validate_file(dir_, "good.ckpt", scene_, good));
+  // The same file resumed with a scene of another name.
+  scene::Scene renamed = scene_;
+  renamed.name = "other";
+  const fs::path path = dir_ / "good.ckpt";
+  try {
+    io::validate_against(io::read_checkpoint(path), renamed, scene::build_particles(renamed).store, path);
+    ADD_FAILURE() << "a checkpoint of another scene was accepted";
+  } catch (const std::invalid_argument& e) {
+    const std::string words = "checkpoint " + path.string() + R"(: written by scene "every_source", not "other")";
+    EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+  }
+}
+
+// Two small blocks of two materials; `second` adds keys to the second material.
+scene::Scene two_materials(const std::string& second) {
+  return scene::read_scene_text(R"(name = "two"
+[[material]]
+name = "wax"
+[[material]]
+name = "steel"
+)" + second + R"(
+[[body]]
+material = "wax"
+cells = [2, 2, 2]
+[[body]]
+material = "steel"
+cells = [2, 2, 2]
+origin = [5, 0, 0]
+[run]
+dt = 0.01
+)",
+                                "two.toml");
+}
+
+TEST_F(Checkpoints, MaterialsAndTheirColumnsMustFitTheScene) {
+  const scene::Scene same = two_materials(""), sigma = two_materials("specific_heat = 2.0"),
+                     k = two_materials("conductivity = 3.0");
+  const RunState plain = scene::build_simulation(same).state();
+  const RunState with_sigma = scene::build_simulation(sigma).state();
+  const RunState with_k = scene::build_simulation(k).state();
+  ASSERT_TRUE(with_sigma.store.has_specific_heat() && !with_sigma.store.has_conductivity());
+  ASSERT_TRUE(with_k.store.has_conductivity() && !plain.store.has_specific_heat());
+  using Misfit = std::invalid_argument;
+  expect_misfit<Misfit>(dir_, "no-sigma.ckpt", sigma, plain,
+                        "has no per-particle specific heat column; the scene's materials differ in specific heat");
+  expect_misfit<Misfit>(dir_, "extra-sigma.ckpt", same, with_sigma,
+                        "has a per-particle specific heat column; the scene's materials share one specific heat");
+  expect_misfit<Misfit>(dir_, "no-k.ckpt", k, plain, "has no per-particle conductivity column");
+  RunState s = plain;
+  s.store.material[3] = 2;
+  const std::string id = "particle id " + std::to_string(s.store.id[3]);
+  expect_misfit<Misfit>(dir_, "material.ckpt", same, s, id + " has material index 2, the scene has 2 materials");
+  s = with_sigma;
+  s.store.specific_heat[3] = 0.0;
+  expect_misfit<io::ParseError>(dir_, "sigma-zero.ckpt", sigma, s, id + " has specific heat 0");
+  s = with_k;
+  s.store.conductivity[3] = -1.0;
+  expect_misfit<io::ParseError>(dir_, "k-negative.ckpt", k, s, id + " has conductivity -1");
+  EXPECT_NO_THROW(validate_file(dir_, "sigma.ckpt", sigma, with_sigma));
+  EXPECT_NO_THROW(validate_file(dir_, "k.ckpt", k, with_k));
+}
+
+TEST_F(Checkpoints, RunSceneResumesAGoodCheckpointAndRefusesAMisfitBeforeWriting) {
+  Simulation sim = make();
+  sim.run(10);
+  const fs::path good = dir_ / "step-10.ckpt", bad = dir_ / "bad.ckpt";
+  io::write_checkpoint(good, {scene_.name, scene_.integrator.dt, sim.state()});
+  RunState misfit = sim.state();
+  misfit.store.material[0] = 1;
+  io::write_checkpoint(bad, {scene_.name, scene_.integrator.dt, misfit});
+  std::FILE* log = std::fopen("/dev/null", "w");
+  ASSERT_NE(log, nullptr);
+  scene::Scene s = scene_;
+  s.steps = 20;
+  RunOptions options;
+  options.progress = false;
+  options.resume = good.string();
+  s.outputs.dir = (dir_ / "resumed").string();
+  EXPECT_EQ(run_scene(s, options, log).step, 20);
+  options.resume = bad.string();
+  s.outputs.dir = (dir_ / "refused").string();
+  EXPECT_THROW(run_scene(s, options, log), std::invalid_argument);
+  std::fclose(log);
+  EXPECT_FALSE(fs::exists(dir_ / "refused")) << "nothing is written for a checkpoint that does not fit";
 }
 
 TEST_F(Checkpoints, FailedWriteLeavesThePreviousCheckpointIntact) {

@@ -1,13 +1,19 @@
 #include "io/checkpoint.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <stdexcept>
 #include <vector>
+
+#include <fmt/core.h>
 
 #include "io/atomic_file.hpp"
 #include "io/parse_error.hpp"
+#include "scene/scene.hpp"
 
 namespace molten::io {
 namespace {
@@ -223,6 +229,111 @@ Checkpoint read_checkpoint(const std::filesystem::path& path) {
   s.source_power = r.doubles("the heat ledger");
   if (!r.done()) throw ParseError(path, 0, "damaged checkpoint: bytes left over after the state");
   return cp;
+}
+
+void validate_against(const Checkpoint& cp, const scene::Scene& scene, const ParticleStore& built,
+                      const std::filesystem::path& file) {
+  const auto mismatch = [&file](const std::string& problem) {
+    throw std::invalid_argument(fmt::format("checkpoint {}: {}", file.string(), problem));
+  };
+  const auto damaged = [&file](const std::string& problem) {
+    throw ParseError(file, 0, "damaged checkpoint: " + problem);
+  };
+  if (cp.scene != scene.name) mismatch(fmt::format("written by scene \"{}\", not \"{}\"", cp.scene, scene.name));
+  if (cp.dt != scene.integrator.dt) {
+    mismatch(fmt::format("written with dt = {}, the scene has dt = {}", cp.dt, scene.integrator.dt));
+  }
+  const RunState& s = cp.state;
+  const ParticleStore& p = s.store;
+  const std::size_t n = p.size();
+  // A run never adds or removes particles: the count is the scene's.
+  if (n != built.size()) mismatch(fmt::format("holds {} particles, the scene has {}", n, built.size()));
+  // The scene has a per-particle column exactly where its materials differ in that quantity.
+  const auto column = [&](bool saved, bool wanted, const char* what) {
+    if (saved && !wanted) {
+      mismatch(fmt::format("has a per-particle {0} column; the scene's materials share one {0}", what));
+    }
+    if (!saved && wanted) {
+      mismatch(fmt::format("has no per-particle {0} column; the scene's materials differ in {0}", what));
+    }
+  };
+  column(p.has_specific_heat(), built.has_specific_heat(), "specific heat");
+  column(p.has_conductivity(), built.has_conductivity(), "conductivity");
+  if (s.built_x.size() != n || s.built_y.size() != n || s.built_z.size() != n) {
+    damaged("the neighbour-list build positions do not match the particle count");
+  }
+  if (s.step < 0) damaged(fmt::format("step {} is negative", s.step));
+  if (!(s.time >= 0.0) || !std::isfinite(s.time)) damaged(fmt::format("time {} is negative or not finite", s.time));
+  if (s.list_builds < 0) damaged(fmt::format("neighbour-list build count {} is negative", s.list_builds));
+  const std::size_t entries = HeatLedger(scene.environment.objects, scene.environment.heat).size();
+  if (s.ledger.size() != entries) {
+    mismatch(fmt::format("its heat ledger has {} entries, the scene's has {} (conduction, dissipation, and one per "
+                         "heated object and heat source)",
+                         s.ledger.size(), entries));
+  }
+  // The sources' power is empty until heat is first computed, then one value per ledger entry.
+  if (!s.source_power.empty() && s.source_power.size() != entries) {
+    mismatch(fmt::format("it holds the power of {} heat-ledger entries, the scene has {}", s.source_power.size(),
+                         entries));
+  }
+  for (std::size_t k = 0; k < entries; ++k) {
+    if (!std::isfinite(s.ledger[k])) damaged(fmt::format("heat-ledger entry {} is {}", k, s.ledger[k]));
+    if (k < s.source_power.size() && !std::isfinite(s.source_power[k])) {
+      damaged(fmt::format("the power of heat-ledger entry {} is {}", k, s.source_power[k]));
+    }
+  }
+
+  // Ids survive reordering, so the checkpoint holds the scene's ids, each once.
+  std::vector<ParticleId> ids(built.id.begin(), built.id.end());
+  std::sort(ids.begin(), ids.end());
+  std::vector<bool> seen(n, false);
+  const std::size_t materials = scene.model.material_count();
+  const std::pair<const char*, const double*> finite[] = {
+      {"position x", p.x.data()},
+      {"position y", p.y.data()},
+      {"position z", p.z.data()},
+      {"velocity x", p.vx.data()},
+      {"velocity y", p.vy.data()},
+      {"velocity z", p.vz.data()},
+      {"force x", p.fx.data()},
+      {"force y", p.fy.data()},
+      {"force z", p.fz.data()},
+      {"psi", p.psi.data()},
+      {"heat rate", p.heat_rate.data()},
+      {"theta", p.theta.data()},
+      {"neighbour count", p.n_neighbours.data()},
+      {"neighbour-list build position x", s.built_x.data()},
+      {"neighbour-list build position y", s.built_y.data()},
+      {"neighbour-list build position z", s.built_z.data()}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const ParticleId pid = p.id[i];
+    const auto at = std::lower_bound(ids.begin(), ids.end(), pid);
+    if (at == ids.end() || *at != pid) {
+      mismatch(fmt::format("particle id {} is not one of the scene's (ids {} to {})", pid, ids.front(), ids.back()));
+    }
+    const auto k = static_cast<std::size_t>(at - ids.begin());
+    if (seen[k]) damaged(fmt::format("particle id {} appears twice", pid));
+    seen[k] = true;
+    const std::int32_t m = p.material[i];
+    if (m < 0) damaged(fmt::format("particle id {} has material index {}", pid, m));
+    if (static_cast<std::size_t>(m) >= materials) {
+      mismatch(fmt::format("particle id {} has material index {}, the scene has {} material{}", pid, m, materials,
+                           materials == 1 ? "" : "s"));
+    }
+    if (!(p.mass[i] > 0.0) || !std::isfinite(p.mass[i])) {
+      damaged(fmt::format("particle id {} has mass {} (it must be positive and finite)", pid, p.mass[i]));
+    }
+    for (const auto& [what, values] : finite) {
+      if (!std::isfinite(values[i])) damaged(fmt::format("particle id {} has {} {}", pid, what, values[i]));
+    }
+    if (p.has_specific_heat() && !(p.specific_heat[i] > 0.0 && std::isfinite(p.specific_heat[i]))) {
+      damaged(fmt::format("particle id {} has specific heat {} (it must be positive and finite)", pid,
+                          p.specific_heat[i]));
+    }
+    if (p.has_conductivity() && !(p.conductivity[i] >= 0.0 && std::isfinite(p.conductivity[i]))) {
+      damaged(fmt::format("particle id {} has conductivity {} (it must be >= 0 and finite)", pid, p.conductivity[i]));
+    }
+  }
 }
 
 }  // namespace molten::io

@@ -19,6 +19,10 @@
 
 #include "simulation.hpp"
 
+namespace molten::scene {
+struct Scene;
+}
+
 namespace molten::io {
 
 inline constexpr std::uint32_t kCheckpointVersion = 1;
@@ -35,6 +39,18 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& check
 // checkpoint, was written by another format version, is truncated or fails
 // its checksum; FileError when it cannot be opened.
 Checkpoint read_checkpoint(const std::filesystem::path& path);
+
+// Checks, before a resume, that the checkpoint read from `file` fits the scene
+// and holds nothing a run cannot have; `built` is the scene's freshly built
+// particles. Every message names the file and, for one particle, its id and field.
+// Throws std::invalid_argument where the checkpoint does not fit the scene
+// (another scene or dt, particle count, ids, optional columns, material
+// index beyond the scene's materials, heat-ledger entries), and ParseError
+// where its content is impossible in any run (a non-finite value, mass or
+// specific heat <= 0, negative conductivity or material index, an id twice,
+// negative step or build count).
+void validate_against(const Checkpoint& checkpoint, const scene::Scene& scene, const ParticleStore& built,
+                      const std::filesystem::path& file);
 
 // CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320) of the bytes.
 std::uint32_t crc32(const void* data, std::size_t size);
