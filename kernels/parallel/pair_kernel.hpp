@@ -36,4 +36,11 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
 // Particles per energy block: fixed, so the summation tree does not depend on threads.
 inline constexpr std::size_t kEnergyBlock = 1024;
 
+// SIMD lanes of the pair loop (omp simd simdlen). Left to itself GCC 12 takes
+// 16, as many 32-bit indices as fill a 512-bit register: a row of ~42 pairs
+// then runs 32 in vectors and up to 15 in the scalar remainder loop. Eight
+// (one AVX-512 or two AVX2 registers of doubles) leaves at most 7 there and made
+// the kernel about 1.4 times faster (docs/performance.md).
+inline constexpr std::uint32_t kLanes = 8;
+
 }  // namespace molten::parallel

@@ -92,7 +92,7 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
       const std::uint32_t count = list.count(i);
       double fxi = 0.0, fyi = 0.0, fzi = 0.0, heat = 0.0, members = 0.0, energy_i = 0.0;
       // Per pair: gathers x, y, z (+ psi, theta, v); ~45 flops with heat and the cubic weight.
-#pragma omp simd reduction(+ : fxi, fyi, fzi, heat, members, energy_i)
+#pragma omp simd simdlen(kLanes) reduction(+ : fxi, fyi, fzi, heat, members, energy_i)
       for (std::uint32_t k = 0; k < count; ++k) {
         const std::uint32_t j = row[k];
         double dx = x[j] - xi, dy = y[j] - yi, dz = z[j] - zi;
