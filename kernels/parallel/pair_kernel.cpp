@@ -16,7 +16,7 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
     const std::uint32_t* row = list.row(i);
     const std::uint32_t count = list.count(i);
     double members = 0.0;
-#pragma omp simd reduction(+ : members)
+#pragma omp simd simdlen(kLanes) reduction(+ : members)
     for (std::uint32_t k = 0; k < count; ++k) {
       const std::uint32_t j = row[k];
       double dx = x[j] - x[i], dy = y[j] - y[i], dz = z[j] - z[i];
