@@ -232,9 +232,8 @@ void apply_overrides(scene::Scene& scene, const RunOptions& o) {
   if (o.preset) scene.preset = *o.preset;
   if (o.precision) {
     if (*o.precision == Precision::mixed && !mixed_precision_covers(scene.model)) {
-      throw std::invalid_argument(
-          "--precision mixed: the mixed-precision kernels cover one material without expansion, with scalar k and "
-          "the full heat sum; scene " + scene.file + " needs double");
+      throw std::invalid_argument(std::string("--precision mixed: ") + kMixedPrecisionCovers + "; scene " +
+                                  scene.file + " needs double");
     }
     scene.integrator.precision = *o.precision;
   }

@@ -1,6 +1,7 @@
 #include "kernels/dispatch.hpp"
 
 #include <stdexcept>
+#include <string>
 
 #include "kernels/parallel/kernel_table.hpp"
 
@@ -24,9 +25,8 @@ KernelFeatures select_features(const PairModel& model, KernelRequest request, bo
   f.heat_weight = model.heat_weight;
   f.precision = request.precision;
   if (f.precision == Precision::mixed && (f.extended() || !mixed_precision_covers(model))) {
-    throw std::invalid_argument(
-        "precision = \"mixed\" is compiled for one material without expansion, with uniform k and the full heat "
-        "sum; this model needs double precision");
+    throw std::invalid_argument(std::string("precision = \"mixed\": ") + kMixedPrecisionCovers +
+                                "; this model needs double precision");
   }
   return canonical(f);
 }

@@ -51,6 +51,9 @@ struct KernelFeatures {
 inline bool mixed_precision_covers(const PairModel& model) {
   return !model.mixed_pairs() && !model.material.conductivity_tensor && model.heat_weight == HeatWeight::full;
 }
+// What every refusal of mixed precision says it covers.
+inline constexpr const char* kMixedPrecisionCovers =
+    "the mixed-precision kernels cover one material without expansion, with one scalar k and the full heat sum";
 
 // How k_ij is formed for a model whose store has (or lacks) a per-particle k column.
 inline Conduction conduction_for(const PairModel& model, bool per_particle_column) {

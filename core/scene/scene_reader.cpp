@@ -406,9 +406,7 @@ Scene read(const toml::table& root, const std::string& file) {
       if (mixed_precision_covers(s.model)) {
         s.integrator.precision = Precision::mixed;
       } else {
-        r->error("precision", "mixed precision is compiled for one material without expansion, with scalar k and "
-                              "the full heat sum",
-                 "use precision = \"double\" for this scene");
+        r->error("precision", kMixedPrecisionCovers, "use precision = \"double\" for this scene");
       }
     }
     r->finish();
