@@ -1,8 +1,11 @@
 #pragma once
 // A fixed-alignment, padded array: the storage behind every particle column.
 
-#include <cstddef>
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <new>
@@ -13,6 +16,23 @@ namespace molten {
 
 // Columns start on a cache line and a full AVX-512 vector.
 inline constexpr std::size_t kColumnAlignment = 64;
+
+// Asks for 2 MiB pages over the whole 2 MiB pages inside [p, p + bytes): a
+// fresh 4 KiB page took 59 us to fault in on the benchmark VM, a 2 MiB page 50
+// times less per byte (docs/performance.md), and a 10-million-particle store
+// faults in a gigabyte. A hint: where the kernel declines, nothing changes.
+inline void advise_huge_pages(void* p, std::size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
+  const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(p);
+  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
+}
 
 // Elements of T that fill one 64-byte line; capacities are rounded up to it so
 // a SIMD loop may run over the padding without a scalar remainder.
@@ -84,7 +104,9 @@ class AlignedBuffer {
   using Storage = std::unique_ptr<T[], Free>;
 
   static T* allocate(std::size_t n) {
-    return static_cast<T*>(::operator new[](n * sizeof(T), std::align_val_t{kColumnAlignment}));
+    T* p = static_cast<T*>(::operator new[](n * sizeof(T), std::align_val_t{kColumnAlignment}));
+    advise_huge_pages(p, n * sizeof(T));  // before the first touch (resize's memset)
+    return p;
   }
 
   Storage data_;

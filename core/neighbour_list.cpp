@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "aligned_buffer.hpp"
+
 namespace molten {
 
 NeighbourList::NeighbourList(double cutoff, NeighbourSettings settings) : cutoff_(cutoff), settings_(settings) {
@@ -244,6 +246,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   if (total > capacity || capacity - total > total / 16) {
     std::vector<std::uint32_t>().swap(indices_);  // the old rows go before the new ones come
     indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0));
+    advise_huge_pages(indices_.data(), indices_.capacity() * sizeof(std::uint32_t));
   }
   indices_.resize(total);
 #pragma omp parallel for schedule(static)
