@@ -1,7 +1,6 @@
 #include "neighbour_list.hpp"
 
 #include <omp.h>
-#include <sys/mman.h>
 
 #include <algorithm>
 #include <array>
@@ -110,9 +109,7 @@ Scratch<T> scratch(std::size_t n) {
   const std::size_t bytes = (std::max<std::size_t>(n * sizeof(T), 1) + kHugePage - 1) / kHugePage * kHugePage;
   void* p = std::aligned_alloc(kHugePage, bytes);
   if (p == nullptr) throw std::bad_alloc();
-#ifdef MADV_HUGEPAGE
-  madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without huge pages the build is only slower
-#endif
+  advise_huge_pages(p, bytes);  // a hint: without huge pages the build is only slower
   return Scratch<T>(static_cast<T*>(p));
 }
 
