@@ -18,7 +18,7 @@ namespace {
 
 // Per-particle bytes of each structure, from the types in particle_store.hpp,
 // neighbour_list.hpp and cell_grid.hpp.
-constexpr double kStoreColumns = 14 * sizeof(double) + sizeof(std::int32_t) + sizeof(ParticleId);
+constexpr double kStoreColumns = 18 * sizeof(double) + sizeof(std::int32_t) + sizeof(ParticleId);
 constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 3 * sizeof(double)         // position at the last build
                               + 2 * sizeof(std::uint32_t)  // grid: cell of each particle, cell order

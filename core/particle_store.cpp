@@ -59,7 +59,7 @@ std::optional<std::size_t> ParticleStore::find(ParticleId pid) const {
 std::size_t ParticleStore::bytes() const {
   std::size_t total = 0;
   for_each_column(*this, [&total](const auto& column) { total += column.capacity() * sizeof(column[0]); });
-  return total;
+  return total + pair_records.capacity() * sizeof(double);
 }
 
 }  // namespace molten

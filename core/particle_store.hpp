@@ -14,6 +14,9 @@
 //   heat_rate      heat kernels: d psi / dt of eq. 6.6-6.7 (overwritten)
 //   theta          integrator, just before a heat kernel: psi / (sigma m) (eq. 6.5)
 //   n_neighbours   kernels: n_i = |N_i| (eq. 6.7)
+//   pair_records   the parallel kernel, at its start: x, y, z, psi of particle i at [4i, 4i + 4),
+//                  so that it loads four neighbours' data as four records (kernels/parallel/pair_kernel_vec.hpp);
+//                  not resized or permuted with the other columns
 //   mass, material, id, specific_heat, conductivity: set up by the scene; only permute() moves them.
 
 #include <cstddef>
@@ -87,6 +90,7 @@ class ParticleStore {
   AlignedBuffer<ParticleId> id;
   AlignedBuffer<double> specific_heat;  // empty unless optional_columns().specific_heat
   AlignedBuffer<double> conductivity;   // empty unless optional_columns().conductivity
+  AlignedBuffer<double> pair_records;   // 4 per particle, scratch of the parallel kernel
 
  private:
   template <class Self, class F>

@@ -12,8 +12,16 @@
 
 #include "features.hpp"
 #include "pair_model.hpp"
+#include "simd/vec.hpp"
 
 namespace molten::pair {
+
+// The formulas below are templates in their arithmetic type R: double, float
+// or simd::Vec<N> (N pairs at once). They call sqrt and select unqualified,
+// so each type finds its own.
+using simd::select;
+using simd::sqrt;
+using std::sqrt;
 
 // The lengths of one pair's potential and weight: the model's (Constants::geometry),
 // or a mixed material pair's scaled by thermal expansion (at_scale). R is the
@@ -159,7 +167,8 @@ inline double harmonic_mean(double k_i, double k_j) {
 // Thermoelastic depth, eq. 6.13: e_ij = e_o - (psi_i + psi_j) / (2h), written as
 // (2h e_o - psi_i - psi_j) / (2h) so that it is exactly zero at the validity
 // limit psi_i + psi_j = 2h e_o, with or without FMA contraction.
-inline double depth(double psi_i, double psi_j, double two_h_e_o, double inv_2h) {
+template <typename D>
+inline D depth(D psi_i, D psi_j, D two_h_e_o, D inv_2h) {
   return (two_h_e_o - (psi_i + psi_j)) * inv_2h;
 }
 inline double depth(double psi_i, double psi_j, const Constants& c) {
@@ -178,7 +187,7 @@ using WeightValue = WeightValueIn<double>;
 template <typename R>
 inline WeightValueIn<R> cubic_weight(R r, const GeometryIn<R>& g) {
   R t = (r - g.r_a) * g.inv_width;
-  t = t < R(0) ? R(0) : (t > R(1) ? R(1) : t);
+  t = select(t < R(0), R(0), select(t > R(1), R(1), t));
   return {R(1) + t * t * (R(2) * t - R(3)), R(6) * t * (t - R(1)) * g.inv_width};
 }
 
@@ -225,13 +234,13 @@ using PairTerms = PairTermsIn<double>;
 template <Exponents E, WeightKind W, typename R>
 inline PairTermsIn<R> pair_terms(R r2, R e, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
   if constexpr (W == WeightKind::cubic) {
-    const R r = std::sqrt(r2);
+    const R r = sqrt(r2);
     const R inv_r = R(1) / r;
     const WeightValueIn<R> wv = cubic_weight(r, g);
     const ShapeIn<R> s = mn_shape<E>(r2, inv_r, g, c);
     return {e * wv.w * s.phi, e * (wv.dw_dr * inv_r * s.phi + wv.w * s.dphi_over_r)};
   } else {
-    const R inv_r = E == Exponents::m2n4 ? R(0) : R(1) / std::sqrt(r2);
+    const R inv_r = E == Exponents::m2n4 ? R(0) : R(1) / sqrt(r2);
     const ShapeIn<R> s = mn_shape<E>(r2, inv_r, g, c);
     return {e * s.phi, e * s.dphi_over_r};
   }
@@ -244,12 +253,12 @@ inline PairTermsIn<R> pair_terms(R r2, R e, const GeometryIn<R>& g, const Consta
 // continuous.
 template <Exponents E, WeightKind W, typename R>
 inline PairTermsIn<R> repulsive_terms(R r2, R e_gas, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
-  const R r = std::sqrt(r2);
+  const R r = sqrt(r2);
   const R inv_r = R(1) / r;
   const ShapeIn<R> s = mn_shape<E>(r2, inv_r, g, c);
   WeightValueIn<R> wv{1, 0};
   if constexpr (W == WeightKind::cubic) wv = cubic_weight(r, g);
-  const R inside = r2 < g.r_o2 ? e_gas : R(0);
+  const R inside = select(r2 < g.r_o2, e_gas, R(0));
   const R lifted = s.phi + R(1);
   return {inside * wv.w * lifted, inside * (wv.dw_dr * inv_r * lifted + wv.w * s.dphi_over_r)};
 }
@@ -261,10 +270,10 @@ inline PairTermsIn<R> thermoelastic_terms(R r2, R e, const GeometryIn<R>& g, con
   if constexpr (V == Validity::error) {
     return pair_terms<E, W>(r2, e, g, c);
   } else if constexpr (V == Validity::clamp) {
-    return pair_terms<E, W>(r2, e > R(0) ? e : R(0), g, c);
+    return pair_terms<E, W>(r2, select(e > R(0), e, R(0)), g, c);
   } else {
-    const PairTermsIn<R> bound = pair_terms<E, W>(r2, e > R(0) ? e : R(0), g, c);
-    const PairTermsIn<R> gas = repulsive_terms<E, W>(r2, e < R(0) ? -e : R(0), g, c);
+    const PairTermsIn<R> bound = pair_terms<E, W>(r2, select(e > R(0), e, R(0)), g, c);
+    const PairTermsIn<R> gas = repulsive_terms<E, W>(r2, select(e < R(0), -e, R(0)), g, c);
     return {bound.energy + gas.energy, bound.force_over_r + gas.force_over_r};
   }
 }
@@ -275,7 +284,7 @@ inline PairTermsIn<R> thermoelastic_terms(R r2, R e, const GeometryIn<R>& g, con
 template <WeightKind W, typename R>
 inline R damping_over_r2(R r2, R dv_dot_d, const GeometryIn<R>& g, const ConstantsIn<R>& c) {
   R w = 1;
-  if constexpr (W == WeightKind::cubic) w = cubic_weight(std::sqrt(r2), g).w;
+  if constexpr (W == WeightKind::cubic) w = cubic_weight(sqrt(r2), g).w;
   return c.pair_damping * w * dv_dot_d / r2;
 }
 
@@ -284,11 +293,12 @@ inline R damping_over_r2(R r2, R dv_dot_d, const GeometryIn<R>& g, const Constan
 // (seed, dimension) or each term by 2 / (n_i + n_j) (symmetric). The difference
 // is always taken in double: in float it would cancel where theta is large and
 // the gradient small.
-template <typename R>
-inline R heat_term(double theta_i, double theta_j, R r2) { return R(theta_j - theta_i) / r2; }
+template <typename R, typename D>
+inline R heat_term(D theta_i, D theta_j, R r2) { return R(theta_j - theta_i) / r2; }
 
 // Scale of the symmetric variant: 2 / (n_i + n_j), so flow i<-j equals minus j<-i.
-inline double symmetric_scale(double n_i, double n_j) { return 2.0 / (n_i + n_j); }
+template <typename D>
+inline D symmetric_scale(D n_i, D n_j) { return 2.0 / (n_i + n_j); }
 
 // Temperature, eq. 6.5: theta = psi / (sigma m).
 inline double temperature(double psi, double specific_heat, double mass) { return psi / (specific_heat * mass); }

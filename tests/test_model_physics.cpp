@@ -66,6 +66,18 @@ double gyration_radius(const ParticleStore& s) {
   return std::sqrt(rg2 / static_cast<double>(s.size()));
 }
 
+// `s` with every position moved away from the centroid by the factor `scale`.
+ParticleStore scaled_about_centre(ParticleStore s, double scale) {
+  Vec3 centre = Vec3::Zero();
+  for (std::size_t i = 0; i < s.size(); ++i) centre += s.position(i);
+  centre /= static_cast<double>(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 p = centre + scale * (s.position(i) - centre);
+    s.x[i] = p[0], s.y[i] = p[1], s.z[i] = p[2];
+  }
+  return s;
+}
+
 // Mean length of the bonds shorter than `below`.
 double bond_length(const ParticleStore& s, double below) {
   double sum = 0.0, count = 0.0;
@@ -102,10 +114,17 @@ TEST(ThermalExpansion, ExtendedNeighbourhoodBlockIsCompressedAndContractsAsItCoo
   const ParticleStore warm_same = relaxed(model, cold, 6.0);
   EXPECT_NEAR(gyration_radius(warm_same) / gyration_radius(cold), 1.0, 1e-9);
   // With expansion every length of every pair scales by 1 + alpha psi, so the
-  // rest state scales too: the block grows as it warms.
+  // cold rest state scaled by 1.024 is a warm rest state: relaxed at psi = 6
+  // it stays where it is.
   model.material.expansion = 0.004;
+  const ParticleStore scaled = scaled_about_centre(cold, 1.024);
+  EXPECT_NEAR(gyration_radius(relaxed(model, scaled, 6.0)) / gyration_radius(cold), 1.024, 1e-6);
+  // Warmed from the cold state itself, the block grows to that size. The
+  // dense cluster has nearby rest states, and which one the expansion ends in
+  // depends on round-off (the kernels for one material and for expansion sum
+  // a row in different orders): within 0.1 %, not exactly.
   const ParticleStore warm = relaxed(model, cold, 6.0);
-  EXPECT_NEAR(gyration_radius(warm) / gyration_radius(cold), 1.024, 1e-6);
+  EXPECT_NEAR(gyration_radius(warm) / gyration_radius(cold), 1.024, 1e-3);
   // Cooling contracts it again. The dense cluster has nearby rest states, and
   // the contraction may end in another of them: back within 0.1 %, not exactly.
   const ParticleStore cooled = relaxed(model, warm, 0.0);

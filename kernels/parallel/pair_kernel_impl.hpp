@@ -1,6 +1,8 @@
 #pragma once
 // Definition of parallel::pair_kernel<F>; included only by the files that
-// instantiate it (the generated kernel_table_*.cpp).
+// instantiate it (the generated kernel_table_*.cpp). The plain physics in
+// double runs pair_kernel_vec.hpp's hand-vectorised rows; the extended
+// physics and mixed precision run the omp simd loop below.
 
 #include <array>
 #include <cmath>
@@ -10,6 +12,7 @@
 
 #include "kernels/parallel/kernel_table.hpp"
 #include "kernels/parallel/pair_kernel.hpp"
+#include "kernels/parallel/pair_kernel_vec.hpp"
 
 namespace molten::parallel {
 
@@ -38,10 +41,10 @@ inline const pair::GeometryIn<float>& geometry_in(const pair::PairCoefficients&,
 
 }  // namespace detail
 
+// One omp simd sweep per row; GCC vectorises it (8 lanes) with emulated gathers.
 template <KernelFeatures F>
-KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
-                         const NeighbourList& list, ParticleStore& s) {
-  static_assert(instantiable(F), "pair_kernel is instantiated for canonical feature sets only");
+KernelResult pair_kernel_omp_simd(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
+                                  const NeighbourList& list, ParticleStore& s) {
   constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
   constexpr bool mixed = F.pairing == Pairing::mixed;
   constexpr bool smooth = F.heat && F.heat_weight == HeatWeight::smooth;
@@ -156,6 +159,17 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
   KernelResult result;
   for (double e : block_energy) result.potential_energy += e;
   return result;
+}
+
+template <KernelFeatures F>
+KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
+                         const NeighbourList& list, ParticleStore& s) {
+  static_assert(instantiable(F), "pair_kernel is instantiated for canonical feature sets only");
+  if constexpr (hand_vectorised(F)) {
+    return pair_kernel_vec<F>(c, box, list, s);
+  } else {
+    return pair_kernel_omp_simd<F>(c, mixing, box, list, s);
+  }
 }
 
 }  // namespace molten::parallel

@@ -1,0 +1,161 @@
+#pragma once
+// The parallel pair kernel for the plain physics in double precision, with
+// each row vectorised by hand: kVecLanes pairs per simd::Vec block. Included only
+// by pair_kernel_impl.hpp, whose pair_kernel<F> calls it for those feature
+// sets (hand_vectorised()); the extended physics and mixed precision keep the
+// omp simd loop there.
+//
+// Why: in the omp simd loop GCC 12 gathers x, y, z, psi and theta by scalar
+// loads and inserts, about half of that loop's time (docs/performance.md).
+// Here x, y, z and psi of a block's neighbours come in as 32-byte records and
+// one transpose, and a row's last, partial block is masked, so no pair runs
+// scalar. The physics is the same pair_formulas.hpp, at R = simd::Vec.
+//
+// Results stay independent of the thread count: each row's sums run in a
+// fixed order (lane sums, then horizontal_sum()), written by the one
+// thread that owns the row, and energies are summed per kEnergyBlock.
+
+#include <algorithm>
+#include <cstdint>
+#include <vector>
+
+#include "kernels/parallel/pair_kernel.hpp"
+#include "kernels/simd/vec.hpp"
+
+namespace molten::parallel {
+
+// The feature sets pair_kernel_vec serves: one material (no per-pair table),
+// one scalar k, the full heat sum, in double.
+constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended() && f.precision == Precision::fp64; }
+
+// Pairs per block: four doubles, one 256-bit register. Eight (AVX-512, one
+// 512-bit register) was measured no faster on the benchmark machine
+// (docs/performance.md).
+inline constexpr int kVecLanes = 4;
+
+// Writes s.pair_records: x, y, z and psi of particle i at [4i, 4i + 4).
+inline void pack_pair_records(ParticleStore& s) {
+  const std::size_t n = s.size();
+  s.pair_records.resize(4 * n);
+  const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *psi = s.psi.data();
+  double* rec = s.pair_records.data();
+#pragma omp parallel for simd schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    rec[4 * i] = x[i];
+    rec[4 * i + 1] = y[i];
+    rec[4 * i + 2] = z[i];
+    rec[4 * i + 3] = psi[i];
+  }
+}
+
+template <KernelFeatures F>
+KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s) {
+  static_assert(hand_vectorised(F));
+  constexpr int N = kVecLanes;
+  using Vec = simd::Vec<N>;
+  using Mask = simd::Mask<N>;
+  constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
+
+  pack_pair_records(s);
+  const std::size_t n = s.size();
+  const double* rec = s.pair_records.data();
+  const double* theta = s.theta.data();
+  const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
+  double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data();
+  double* heat_rate = s.heat_rate.data();
+  double* n_nb = s.n_neighbours.data();
+  const Vec Lx = box.image_length(0), Ly = box.image_length(1), Lz = box.image_length(2);
+  const Vec iLx = box.inverse_image_length(0), iLy = box.inverse_image_length(1),
+             iLz = box.inverse_image_length(2);
+  const pair::ConstantsIn<Vec> cv = c.as<Vec>();
+  const pair::GeometryIn<Vec>& g = cv.geometry;
+  const Vec zero = 0.0;
+
+  // The same blocks as the omp simd kernel, written out: wrapped in a lambda
+  // the rows ran 1.3 times slower under GCC 12 (measured, docs/performance.md).
+  const std::size_t blocks = (n + kEnergyBlock - 1) / kEnergyBlock;
+  std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
+
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double energy_b = 0.0;
+    const std::size_t end = std::min(n, (b + 1) * kEnergyBlock);
+    for (std::size_t i = b * kEnergyBlock; i < end; ++i) {
+      const Vec xi = rec[4 * i], yi = rec[4 * i + 1], zi = rec[4 * i + 2], psi_i = rec[4 * i + 3];
+      const Vec theta_i = F.heat ? theta[i] : 0.0;
+      const Vec vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
+      const Vec n_i = symmetric ? n_nb[i] : 0.0;
+      Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
+
+      // N pairs (i, j[l]); lanes outside `live` add nothing.
+      auto block = [&](const std::uint32_t* j, Mask live) {
+        Vec xj, yj, zj, psi_j;
+        simd::load_transposed(rec, j, xj, yj, zj, psi_j);
+        Vec dx = xj - xi, dy = yj - yi, dz = zj - zi;
+        dx -= Lx * simd::round_nearest(dx * iLx);
+        dy -= Ly * simd::round_nearest(dy * iLy);
+        dz -= Lz * simd::round_nearest(dz * iLz);
+        const Vec r2 = dx * dx + dy * dy + dz * dz;
+        const Mask inside = (r2 < g.cutoff2) & live;
+        members += simd::select(inside, Vec(1.0), zero);
+        if constexpr (F.force) {
+          const Vec e = F.thermoelastic ? pair::depth(psi_i, psi_j, cv.two_h_e_o, cv.inv_2h) : cv.e_o;
+          const pair::PairTermsIn<Vec> t =
+              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, g, cv);
+          Vec f_over_r = t.force_over_r;
+          if constexpr (F.damping) {
+            const Vec dv_dot_d = (simd::gather<N>(vx, j) - vxi) * dx + (simd::gather<N>(vy, j) - vyi) * dy +
+                                  (simd::gather<N>(vz, j) - vzi) * dz;
+            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, g, cv);
+          }
+          const Vec fr = simd::select(inside, f_over_r, zero);
+          fxi += fr * dx;
+          fyi += fr * dy;
+          fzi += fr * dz;
+          if constexpr (F.energy) energy_i += simd::select(inside, 0.5 * t.energy, zero);
+        }
+        if constexpr (F.heat) {
+          Vec g_ij = pair::heat_term(theta_i, simd::gather<N>(theta, j), r2);
+          if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, simd::gather<N>(n_nb, j));
+          heat += simd::select(inside, g_ij, zero);
+        }
+      };
+
+      const std::uint32_t* row = list.row(i);
+      const std::uint32_t count = list.count(i);
+      std::uint32_t k = 0;
+      for (; k + N <= count; k += N) block(row + k, simd::first_lanes<N>(N));
+      if (k < count) {
+        // The last block's empty lanes repeat its first neighbour, so they
+        // compute finite values that the mask then drops.
+        std::uint32_t j[N];
+        for (std::uint32_t l = 0; l < N; ++l) j[l] = row[k + l < count ? k + l : k];
+        block(j, simd::first_lanes<N>(count - k));
+      }
+
+      const double members_i = simd::horizontal_sum(members);
+      if constexpr (F.force) {
+        fx[i] = simd::horizontal_sum(fxi);
+        fy[i] = simd::horizontal_sum(fyi);
+        fz[i] = simd::horizontal_sum(fzi);
+      }
+      if constexpr (F.heat) {
+        const double h = simd::horizontal_sum(heat);
+        if constexpr (symmetric) {
+          heat_rate[i] = c.heat_factor * h;
+        } else {
+          heat_rate[i] = members_i > 0.0 ? c.heat_factor * h / members_i : 0.0;
+        }
+      }
+      if constexpr (!symmetric) n_nb[i] = members_i;
+      energy_b += simd::horizontal_sum(energy_i);
+    }
+    if constexpr (F.energy) block_energy[b] = energy_b;
+  }
+
+  KernelResult result;
+  for (double e : block_energy) result.potential_energy += e;
+  return result;
+}
+
+}  // namespace molten::parallel

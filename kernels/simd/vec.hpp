@@ -1,0 +1,142 @@
+#pragma once
+// N doubles in one register (GCC/Clang vector extensions), with the operations
+// the pair formulas use, so that kernels/pair_formulas.hpp runs unchanged on a
+// block of N pairs. The scalar overloads of select() beside them keep the
+// same formulas plain for the reference path.
+//
+// Why by hand: GCC 12 vectorises the omp simd pair loop with gathers it
+// emulates by scalar loads and inserts, about half of that loop's time
+// (docs/performance.md). With N pairs in a Vec<N>, a block's x, y, z and psi
+// come in as N 32-byte records and one transpose (load_transposed()).
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace molten::simd {
+
+template <int N>
+struct Raw;
+template <>
+struct Raw<4> {
+  using type = double __attribute__((vector_size(32)));
+  using mask = std::int64_t __attribute__((vector_size(32)));
+};
+
+// Lanes all-ones where true, all-zeros where false (a vector comparison's result).
+template <int N>
+struct Mask {
+  typename Raw<N>::mask m;
+};
+
+template <int N>
+struct Vec {
+  using RawVec = typename Raw<N>::type;
+  static constexpr int lanes = N;
+  RawVec v;
+
+  Vec() = default;
+  // Implicit from a scalar (broadcast), so R(0), R(1) and scalar * Vec read
+  // in the pair formulas as they do for double.
+  Vec(double s) : v(RawVec{} + s) {}  // NOLINT(google-explicit-constructor)
+  explicit Vec(RawVec r) : v(r) {}
+
+  Vec& operator+=(Vec o) {
+    v += o.v;
+    return *this;
+  }
+  Vec& operator-=(Vec o) {
+    v -= o.v;
+    return *this;
+  }
+  Vec& operator*=(Vec o) {
+    v *= o.v;
+    return *this;
+  }
+
+  // Hidden friends, so that a double on either side converts (2.0 / v).
+  friend Vec operator+(Vec a, Vec b) { return Vec(a.v + b.v); }
+  friend Vec operator-(Vec a, Vec b) { return Vec(a.v - b.v); }
+  friend Vec operator*(Vec a, Vec b) { return Vec(a.v * b.v); }
+  friend Vec operator/(Vec a, Vec b) { return Vec(a.v / b.v); }
+  friend Vec operator-(Vec a) { return Vec(-a.v); }
+  friend Mask<N> operator<(Vec a, Vec b) { return {a.v < b.v}; }
+  friend Mask<N> operator>(Vec a, Vec b) { return {a.v > b.v}; }
+};
+
+template <int N>
+inline Mask<N> operator&(Mask<N> a, Mask<N> b) { return {a.m & b.m}; }
+
+
+// a where the mask is set, b elsewhere: the vector form of `m ? a : b`.
+template <int N>
+inline Vec<N> select(Mask<N> m, Vec<N> a, Vec<N> b) { return Vec<N>(m.m ? a.v : b.v); }
+inline double select(bool m, double a, double b) { return m ? a : b; }
+inline float select(bool m, float a, float b) { return m ? a : b; }
+
+template <int N>
+inline Vec<N> sqrt(Vec<N> a) {
+  Vec<N> r;
+  for (int l = 0; l < N; ++l) r.v[l] = std::sqrt(a.v[l]);
+  return r;
+}
+
+// Round to the nearest integer, ties to even (std::nearbyint in the default
+// rounding mode): the minimum-image shift.
+template <int N>
+inline Vec<N> round_nearest(Vec<N> a) {
+  Vec<N> r;
+  for (int l = 0; l < N; ++l) r.v[l] = std::nearbyint(a.v[l]);
+  return r;
+}
+
+// The lanes' sum in a fixed tree: lane l with lane l + N/2, and so on down.
+template <int N>
+inline double horizontal_sum(Vec<N> a) {
+  double s[N];
+  for (int l = 0; l < N; ++l) s[l] = a.v[l];
+  for (int w = N / 2; w >= 1; w /= 2) {
+    for (int l = 0; l < w; ++l) s[l] += s[l + w];
+  }
+  return s[0];
+}
+
+// Lanes whose index is below `live` (0 to N): the live pairs of a row's last block.
+template <int N>
+inline Mask<N> first_lanes(std::uint32_t live) {
+  typename Raw<N>::mask lane;
+  for (int l = 0; l < N; ++l) lane[l] = l;
+  return {lane < static_cast<std::int64_t>(live)};
+}
+
+// Element l of column `col` at index j[l], for columns that have no record.
+template <int N>
+inline Vec<N> gather(const double* col, const std::uint32_t* j) {
+  Vec<N> r;
+  for (int l = 0; l < N; ++l) r.v[l] = col[j[l]];
+  return r;
+}
+
+// N 32-byte records {a, b, c, d} at indices j[0..N), transposed into the
+// vectors of their a, b, c and d fields: N loads and 2N shuffles.
+template <int N>
+inline void load_transposed(const double* records, const std::uint32_t* j, Vec<N>& a, Vec<N>& b, Vec<N>& c,
+                            Vec<N>& d);
+
+template <>
+inline void load_transposed<4>(const double* records, const std::uint32_t* j, Vec<4>& a, Vec<4>& b, Vec<4>& c,
+                               Vec<4>& d) {
+  using R = Raw<4>::type;
+  R r[4];
+  for (int l = 0; l < 4; ++l) __builtin_memcpy(&r[l], records + 4 * static_cast<std::size_t>(j[l]), sizeof(R));
+  const R t0 = __builtin_shufflevector(r[0], r[1], 0, 4, 2, 6);  // a0 a1 c0 c1
+  const R t1 = __builtin_shufflevector(r[0], r[1], 1, 5, 3, 7);  // b0 b1 d0 d1
+  const R t2 = __builtin_shufflevector(r[2], r[3], 0, 4, 2, 6);  // a2 a3 c2 c3
+  const R t3 = __builtin_shufflevector(r[2], r[3], 1, 5, 3, 7);  // b2 b3 d2 d3
+  a = Vec<4>(__builtin_shufflevector(t0, t2, 0, 1, 4, 5));
+  b = Vec<4>(__builtin_shufflevector(t1, t3, 0, 1, 4, 5));
+  c = Vec<4>(__builtin_shufflevector(t0, t2, 2, 3, 6, 7));
+  d = Vec<4>(__builtin_shufflevector(t1, t3, 2, 3, 6, 7));
+}
+
+}  // namespace molten::simd
