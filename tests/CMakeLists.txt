@@ -3,6 +3,7 @@ set(MOLTEN_TEST_THREADS 1 2 3 4)
 
 molten_add_test(test_tolerance SOURCES test_tolerance.cpp)
 molten_add_test(test_pair_formulas SOURCES test_pair_formulas.cpp)
+molten_add_test(test_simd SOURCES test_simd.cpp)
 molten_add_test(test_store_and_lattice SOURCES test_store_and_lattice.cpp)
 molten_add_test(test_neighbours SOURCES test_neighbours.cpp THREADS ${MOLTEN_TEST_THREADS})
 molten_add_test(test_parallel_vs_reference SOURCES test_parallel_vs_reference.cpp THREADS ${MOLTEN_TEST_THREADS})
