@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "kernels/features.hpp"
 #include "kernels/pair_formulas.hpp"
@@ -16,6 +17,7 @@ int StabilityEstimate::heat_substeps_for(double dt, double safety) const {
 
 StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, const PairModel& model,
                                      const NeighbourList& list) {
+  if (list.settings().half) throw std::logic_error("estimate_stability: the bounds sum over full lists");
   const pair::Constants c = pair::Constants::from(model);
   const pair::MixingTable table = pair::MixingTable::from(model);
   const Conduction conduction = conduction_for(model, s.has_conductivity());
@@ -39,7 +41,7 @@ StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, con
       if (!(r2 < pc.geometry.cutoff2)) continue;
       r2_min = std::min(r2_min, r2);
       const double r = std::sqrt(r2);
-      const double sr = pc.geometry.r_o / r, srm = std::pow(sr, mm), srn = std::pow(sr, nn);
+      const double sr = pc.geometry.r_o / r, srm = pair::int_power(sr, p.m), srn = pair::int_power(sr, p.n);
       // The m-n shape per unit depth and its first two derivatives in r.
       const double phi = (mm * srn - nn * srm) / (nn - mm);
       const double d1 = mm * nn * (srm - srn) / ((nn - mm) * r);
