@@ -18,21 +18,21 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
   const StabilityEstimate est = sim.stability();
   const KernelFeatures f = sim.features();
   const double per_particle =
-      static_cast<double>(sim.bytes()) / static_cast<double>(std::max<std::size_t>(n, 1));
+      static_cast<double>(sim.store().bytes() + sim.neighbours().bytes()) / static_cast<double>(std::max<std::size_t>(n, 1));
 
   fmt::print(out, "scene        {} ({})\n", scene.name, scene.file);
   if (!scene.description.empty()) fmt::print(out, "             {}\n", scene.description);
   fmt::print(out, "particles    {}\n", n);
-  fmt::print(out, "memory       {:.1f} MiB ({:.0f} bytes per particle: store, neighbour lists, kernel sums)\n",
+  fmt::print(out, "memory       {:.1f} MiB ({:.0f} bytes per particle: store and neighbour lists)\n",
              per_particle * static_cast<double>(n) / (1024.0 * 1024.0), per_particle);
   const MemoryEstimate estimate = estimate_memory(scene);
   fmt::print(out, "estimate     {} at the peak, the figure checked against --memory-limit (store {}, lists {}, "
                   "analysis {}, checkpoint and build copies {}; {:.0f} neighbours per particle)\n",
              format_bytes(estimate.total()), format_bytes(estimate.store), format_bytes(estimate.neighbours),
              format_bytes(estimate.analysis), format_bytes(estimate.checkpoint), estimate.neighbours_per_particle);
-  fmt::print(out, "neighbours   {:.1f} listed per particle ({} lists, range {:.4g} {})\n",
+  fmt::print(out, "neighbours   {:.1f} listed per particle (range {:.4g} {})\n",
              static_cast<double>(sim.neighbours().pair_entries()) / static_cast<double>(std::max<std::size_t>(n, 1)),
-             sim.neighbours().settings().half ? "half" : "full", sim.neighbours().range(), scene.units.length);
+             sim.neighbours().range(), scene.units.length);
   fmt::print(out, "time step    dt = {} {}; stable below {:.4g} (mechanics), {:.4g} (heat); heat substeps {}\n",
              scene.integrator.dt, scene.units.time, est.dt_mechanics, est.dt_heat, sim.integrator().heat_substeps);
   if (input.preset) {

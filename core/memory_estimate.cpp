@@ -1,7 +1,6 @@
 #include "memory_estimate.hpp"
 
 #include <fmt/core.h>
-#include <omp.h>
 
 #include <algorithm>
 #include <charconv>
@@ -19,13 +18,14 @@ namespace {
 
 // Per-particle bytes of each structure, from the types in particle_store.hpp,
 // neighbour_list.hpp and cell_grid.hpp.
-constexpr double kStoreColumns = 18 * sizeof(double) + sizeof(std::int32_t) + sizeof(ParticleId);
+constexpr double kStoreColumns = 14 * sizeof(double) + sizeof(std::int32_t) + sizeof(ParticleId);
+// ParticleStore::pair_records, which only the hand-vectorised kernel (the
+// parallel path in double precision) fills.
+constexpr double kPairRecords = 4 * sizeof(double);
 constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 3 * sizeof(double)         // position at the last build
                               + 2 * sizeof(std::uint32_t)  // grid: cell of each particle, cell order
                               + CellGrid::max_cells_per_particle * sizeof(std::size_t);  // cell starts, at the cap
-// A half list's kernel sums (kernels/parallel/thread_sums.hpp), per thread.
-constexpr double kThreadSums = 5 * sizeof(double);
 constexpr double kBond = 2 * sizeof(ParticleId);
 // std::vector grows geometrically while the lists and bonds are pushed, so the
 // capacity can hold up to twice what is used.
@@ -114,12 +114,10 @@ MemoryEstimate estimate_memory(const scene::Scene& scene) {
   const double bonds = ((1.0 - sheets) * 12.0 + sheets * 6.0) / 2.0;
 
   // Scenes never ask for the optional per-particle sigma and k columns.
-  const double store = kStoreColumns;
-  // A half list holds each pair once, and its kernel one set of sums per thread.
-  const double list = scene.neighbours.half
-                          ? kListFixed + kGrowth * sizeof(std::uint32_t) * e.neighbours_per_particle / 2.0 +
-                                kThreadSums * omp_get_max_threads()
-                          : kListFixed + kGrowth * sizeof(std::uint32_t) * e.neighbours_per_particle;
+  const double store =
+      kStoreColumns +
+      (scene.path == Path::parallel && scene.integrator.precision == Precision::fp64 ? kPairRecords : 0.0);
+  const double list = kListFixed + kGrowth * sizeof(std::uint32_t) * e.neighbours_per_particle;
   const double analysis = kGrowth * kBond * bonds + sizeof(double);
   // A checkpoint write holds the run state (a store copy and the built
   // positions), the writer's own copy of the store and the serialised payload.

@@ -147,7 +147,6 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
   const std::uint32_t* order = grid_.cell_order().data();
-  const bool full = !settings_.half;
 
   // Coordinates in cell order: a cell's candidates are contiguous, so their
   // distances are computed with unit-stride SIMD loads instead of gathers.
@@ -222,7 +221,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
               dx -= L[0] * std::nearbyint(dx * iL[0]);
               dy -= L[1] * std::nearbyint(dy * iL[1]);
               dz -= L[2] * std::nearbyint(dz * iL[2]);
-              const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & ((cj[t] > i) | (full & (cj[t] < i)));
+              const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (cj[t] != i);
               kept |= static_cast<std::uint64_t>(in_range) << t;
             }
             for (; kept != 0; kept &= kept - 1) out[count++] = cj[std::countr_zero(kept)];

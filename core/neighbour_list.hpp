@@ -3,8 +3,7 @@
 //
 // Full lists: particle i lists every j with |x_j - x_i| < cutoff + skin, so all
 // of i's sums are written by the one thread that owns i, and results do not
-// depend on the thread count. Half lists (NeighbourSettings::half) keep only
-// the j > i of each row. Storage is CSR: offsets (N + 1, 64-bit) and
+// depend on the thread count. Storage is CSR: offsets (N + 1, 64-bit) and
 // neighbour indices (32-bit), in cell-scan order, which is deterministic.
 // Kernels see the list only through count(i) / neighbour(i, k) and the raw
 // row pointers behind them.
@@ -22,10 +21,6 @@ namespace molten {
 struct NeighbourSettings {
   double skin = 0.2;          // list range = cutoff + skin; rebuilt once any particle moved skin/2
   int reorder_every = 10;     // sort the store along the cell grid every K builds (0: never)
-  // Half lists: each pair once, in the row of its lower index, for the kernel
-  // that writes both ends (pair_kernel_half.hpp). Half the pairs and the
-  // memory, but the sums then depend on the thread count; opt-in.
-  bool half = false;
 };
 
 class NeighbourList {

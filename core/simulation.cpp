@@ -85,11 +85,6 @@ Simulation::Simulation(Resuming, ParticleStore store, Box box, PairModel model, 
   features_ = select_features(kernel_.model(), {integrator_.mechanics, heat, false, precision}, psi_zero && !heat,
                               k_column);
   heat_features_ = select_features(kernel_.model(), {false, true, false, precision}, false, k_column);
-  if (path_ == Path::parallel && list_.settings().half &&
-      !(half_list_covers(features_) && (!heat || half_list_covers(heat_features_)))) {
-    throw std::invalid_argument(std::string("neighbours: ") + kHalfListCovers +
-                                "; this scene needs full lists (half = false)");
-  }
   box_.require_minimum_image(list_.range());
 }
 
@@ -279,10 +274,9 @@ Energies Simulation::energies() {
 
 StabilityEstimate Simulation::stability() const {
   StabilityEstimate e;
-  if (path_ == Path::parallel && !list_.settings().half) {
+  if (path_ == Path::parallel) {
     e = estimate_stability(store_, box_, kernel_.model(), list_);
   } else {
-    // The bounds sum over every neighbour of i: a full list of the current positions.
     NeighbourList list(kernel_.model().cutoff(), {list_.settings().skin, 0});
     ParticleStore copy = store_;
     list.build(copy, box_);

@@ -131,8 +131,6 @@ class Simulation {
   [[nodiscard]] const PairModel& model() const { return kernel_.model(); }
   [[nodiscard]] const IntegratorSettings& integrator() const { return integrator_; }
   [[nodiscard]] const NeighbourList& neighbours() const { return list_; }
-  // Bytes held by the store, the neighbour lists and the kernel's per-thread sums.
-  [[nodiscard]] std::size_t bytes() const { return store_.bytes() + list_.bytes() + kernel_.workspace_bytes(); }
   [[nodiscard]] const Environment& environment() const { return environment_; }
   [[nodiscard]] const HeatLedger& ledger() const { return ledger_; }
   [[nodiscard]] KernelFeatures features() const { return features_; }

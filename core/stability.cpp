@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include "kernels/features.hpp"
 #include "kernels/pair_formulas.hpp"
@@ -17,7 +16,6 @@ int StabilityEstimate::heat_substeps_for(double dt, double safety) const {
 
 StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, const PairModel& model,
                                      const NeighbourList& list) {
-  if (list.settings().half) throw std::logic_error("estimate_stability: the bounds sum over full lists");
   const pair::Constants c = pair::Constants::from(model);
   const pair::MixingTable table = pair::MixingTable::from(model);
   const Conduction conduction = conduction_for(model, s.has_conductivity());

@@ -39,12 +39,8 @@ ParallelPairKernel::ParallelPairKernel(const PairModel& model)
 KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
                                             ParticleStore& store) const {
   features = canonical(features);
-  if (list.settings().half && !half_list_covers(features)) {
-    throw std::logic_error(std::string("dispatch: ") + kHalfListCovers);
-  }
-  const parallel::KernelFn kernel = list.settings().half ? nullptr : parallel::find_kernel(features);
-  const parallel::HalfKernelFn half_kernel = list.settings().half ? parallel::find_half_kernel(features) : nullptr;
-  if (kernel == nullptr && half_kernel == nullptr) {
+  const parallel::KernelFn kernel = parallel::find_kernel(features);
+  if (kernel == nullptr) {
     throw std::logic_error(features.force || features.heat
                                ? "dispatch: no kernel is compiled for this feature set (the extended physics needs "
                                  "the cubic weight and the seed or dimension heat scaling)"
@@ -58,7 +54,6 @@ KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& 
     update_temperatures(model_, store);
     if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
   }
-  if (half_kernel != nullptr) return half_kernel(constants_, box, list, store, sums_);
   return kernel(constants_, mixing_, box, list, store);
 }
 

@@ -10,7 +10,6 @@
 #include "kernels/kernel_result.hpp"
 #include "kernels/pair_formulas.hpp"
 #include "kernels/pair_model.hpp"
-#include "kernels/parallel/thread_sums.hpp"
 
 namespace molten {
 
@@ -30,9 +29,7 @@ KernelFeatures select_features(const PairModel& model, KernelRequest request, bo
                                bool per_particle_conductivity = false);
 
 // Runs the parallel path for a model: fills the theta column before a heat
-// kernel, runs the n_i pass the symmetric norm needs, then the kernel, on a
-// full list or a half list (NeighbourSettings::half) as the list was built.
-// Not for concurrent calls: a half list's partial sums are this object's.
+// kernel, runs the n_i pass the symmetric norm needs, then the kernel.
 class ParallelPairKernel {
  public:
   explicit ParallelPairKernel(const PairModel& model);
@@ -43,14 +40,11 @@ class ParallelPairKernel {
   [[nodiscard]] const PairModel& model() const { return model_; }
   [[nodiscard]] const pair::Constants& constants() const { return constants_; }
   [[nodiscard]] const pair::MixingTable& mixing() const { return mixing_; }
-  // Bytes of the half-list kernel's per-thread sums (zero until a half list is used).
-  [[nodiscard]] std::size_t workspace_bytes() const { return sums_.bytes(); }
 
  private:
   PairModel model_;
   pair::Constants constants_;
   pair::MixingTable mixing_;
-  mutable parallel::ThreadSums sums_;
 };
 
 // theta_i = psi_i / (sigma_i m_i), eq. 6.5, into the theta column (parallel).

@@ -55,22 +55,6 @@ inline bool mixed_precision_covers(const PairModel& model) {
 inline constexpr const char* kMixedPrecisionCovers =
     "the mixed-precision kernels cover one material without expansion, with one scalar k and the full heat sum";
 
-// The feature sets a half list serves (NeighbourSettings::half): the plain
-// physics in double with the per-particle norm 1/n_i. The symmetric norm needs
-// every n_j before the first pair, a counting pass of its own.
-constexpr bool half_list_covers(KernelFeatures f) {
-  return !f.extended() && f.precision == Precision::fp64 && (!f.heat || f.norm == HeatNorm::per_particle);
-}
-// The same for a model, before its store exists (a per-particle k column,
-// which objects of their own conductivity add, is refused by the Simulation).
-inline bool half_list_covers(const PairModel& model) {
-  return mixed_precision_covers(model) && model.heat_scaling != HeatScaling::symmetric;
-}
-// What every refusal of a half list says it serves.
-inline constexpr const char* kHalfListCovers =
-    "half lists serve one material without expansion, with one scalar k, the full heat sum and the per-particle "
-    "heat scaling, in double precision";
-
 // How k_ij is formed for a model whose store has (or lacks) a per-particle k column.
 inline Conduction conduction_for(const PairModel& model, bool per_particle_column) {
   if (model.material.conductivity_tensor) return Conduction::tensor;

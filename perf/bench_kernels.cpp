@@ -66,28 +66,6 @@ void kernel_parallel(benchmark::State& state, int cells, int threads, bool heat,
   }
 }
 
-// The step's kernel on a half list of the same pairs (NeighbourSettings::half),
-// built on a copy of the workload's store; ns_per_pair still counts the full
-// list's entries, so that it compares with force_heat directly.
-void kernel_parallel_half(benchmark::State& state, int cells, int threads) {
-  const ScopedThreads guard(threads);
-  Workload& w = standard_workload(cells);
-  ParticleStore store = w.store;
-  NeighbourSettings settings = w.neighbours;
-  settings.half = true;
-  NeighbourList list(w.model.cutoff(), settings);
-  list.build(store, w.box);
-  const ParallelPairKernel kernel(w.model);
-  const KernelFeatures features = select_features(w.model, {true, true, false}, false);
-  for (auto _ : state) {
-    const KernelResult r = kernel(features, w.box, list, store);
-    benchmark::DoNotOptimize(r);
-    benchmark::ClobberMemory();
-  }
-  pair_counters(state, w, sum_n_neighbours(store));
-  state.counters["half_entries_per_particle"] = static_cast<double>(list.pair_entries()) / w.particles();
-}
-
 // Largest |parallel - reference| of the force components and of the heat rate,
 // each relative to the largest magnitude, measured once per size.
 struct Agreement {
@@ -142,10 +120,6 @@ void register_kernel_benchmarks(const Options& options) {
         configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat, Precision::fp64),
                   options, 0.5);
       }
-    }
-    for (const int threads : options.threads) {
-      const std::string name = "kernel_parallel/force_heat_half/" + size_tag(cells) + "/" + thread_tag(threads);
-      configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel_half, cells, threads), options, 0.5);
     }
     for (const int threads : options.threads) {
       const std::string name = "kernel_parallel/force_heat_mixed/" + size_tag(cells) + "/" + thread_tag(threads);

@@ -4,7 +4,6 @@
 // moved skin/2, spatial sort every 10th build) amortised over the steps timed.
 //   step/verlet_heat  the step as scenes run it
 //   step/verlet_heat_mixed  the same in mixed precision (Precision::mixed)
-//   step/verlet_heat_half   the same on half lists (NeighbourSettings::half)
 //   step/verlet       heat off (psi frozen, force-only kernel): the work LAMMPS does,
 //                     for perf/lammps_side_by_side.sh; only with --molten_step_force
 //
@@ -24,7 +23,7 @@
 namespace molten::perf {
 namespace {
 
-void whole_step(benchmark::State& state, int cells, int threads, bool heat, Precision precision, bool half) {
+void whole_step(benchmark::State& state, int cells, int threads, bool heat, Precision precision) {
   const ScopedThreads guard(threads);
   const Workload& w = standard_workload(cells);
   IntegratorSettings integrator;
@@ -32,9 +31,7 @@ void whole_step(benchmark::State& state, int cells, int threads, bool heat, Prec
   integrator.dt = 0.005;
   integrator.heat = heat;
   integrator.precision = precision;
-  NeighbourSettings neighbours = w.neighbours;
-  neighbours.half = half;
-  Simulation sim(w.store, w.box, w.model, integrator, neighbours, Path::parallel);
+  Simulation sim(w.store, w.box, w.model, integrator, w.neighbours, Path::parallel);
   const long builds_before = sim.neighbours().builds();
   for (auto _ : state) {
     sim.step();
@@ -47,7 +44,7 @@ void whole_step(benchmark::State& state, int cells, int threads, bool heat, Prec
   state.counters["steps"] = steps;
   state.counters["rebuilds"] = static_cast<double>(sim.neighbours().builds() - builds_before);
   state.counters["entries_per_particle_end"] = static_cast<double>(sim.neighbours().pair_entries()) / n;
-  state.counters["bytes_per_particle"] = static_cast<double>(sim.bytes()) / n;
+  state.counters["bytes_per_particle"] = static_cast<double>(sim.store().bytes() + sim.neighbours().bytes()) / n;
 }
 
 }  // namespace
@@ -63,15 +60,7 @@ void register_step_benchmarks(const Options& options) {
           const std::string kind = !heat ? "step/verlet/" : precision == Precision::mixed ? "step/verlet_heat_mixed/"
                                                                                           : "step/verlet_heat/";
           const std::string name = kind + size_tag(cells) + "/" + thread_tag(threads);
-          auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads, heat, precision, false);
-          configure(b, options, 0.0);
-          b->Iterations(options.steps);
-        }
-      }
-      if (heat) {
-        for (const int threads : options.threads) {
-          const std::string name = "step/verlet_heat_half/" + size_tag(cells) + "/" + thread_tag(threads);
-          auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads, true, Precision::fp64, true);
+          auto* b = benchmark::RegisterBenchmark(name.c_str(), whole_step, cells, threads, heat, precision);
           configure(b, options, 0.0);
           b->Iterations(options.steps);
         }

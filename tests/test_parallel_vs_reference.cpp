@@ -13,7 +13,6 @@
 #include "core/simulation.hpp"
 #include "kernels/dispatch.hpp"
 #include "kernels/reference/pair_kernel.hpp"
-#include "pair_variants.hpp"
 #include "systems.hpp"
 #include "tolerance.hpp"
 
@@ -22,8 +21,34 @@ namespace {
 
 using testing::System;
 
-using testing::Variant;
-using testing::variants;
+struct Variant {
+  const char* name;
+  PairModel model;
+};
+
+std::vector<Variant> variants() {
+  std::vector<Variant> v;
+  v.push_back({"seed", PairModel{}});
+  PairModel dim;
+  dim.heat_scaling = HeatScaling::dimension;
+  v.push_back({"dimension", dim});
+  PairModel sym;
+  sym.heat_scaling = HeatScaling::symmetric;
+  v.push_back({"symmetric", sym});
+  PairModel sharp;
+  sharp.material.weight = WeightKind::none;
+  sharp.material.r_c = 1.5;
+  v.push_back({"sharp cutoff", sharp});
+  PairModel general;
+  general.material.m = 3;
+  general.material.n = 6;
+  general.material.conductivity = 2.5;
+  v.push_back({"m = 3, n = 6", general});
+  PairModel damped;
+  damped.pair_damping = 0.7;
+  v.push_back({"pair damping", damped});
+  return v;
+}
 
 void compare_one_evaluation(const System& system, const Variant& variant) {
   SCOPED_TRACE(variant.name);

@@ -65,6 +65,18 @@ TEST(MemoryEstimate, BoundsASmallScene) {
   expect_estimate_bounds(scene::read_scene_text(testing::kEverySourceScene, "every_source"));
 }
 
+TEST(MemoryEstimate, CountsPairRecordsOnTheParallelPathOnly) {
+  // ParticleStore::pair_records (32 bytes per particle) is filled by the
+  // hand-vectorised kernel only: not on the reference path.
+  const scene::Scene parallel = scene::read_scene_text("[[body]]\ncells = [8, 8, 8]\n", "parallel");
+  scene::Scene reference = parallel;
+  reference.path = Path::reference;
+  expect_estimate_bounds(parallel);
+  expect_estimate_bounds(reference);
+  const MemoryEstimate p = estimate_memory(parallel), r = estimate_memory(reference);
+  EXPECT_EQ(p.store - r.store, 32u * p.particles);
+}
+
 TEST(MemoryEstimate, GrowsWithTheCubeOfTheScale) {
   scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
   const MemoryEstimate one = estimate_memory(s);

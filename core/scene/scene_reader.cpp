@@ -414,10 +414,6 @@ Scene read(const toml::table& root, const std::string& file) {
   if (auto n = top.table("neighbours")) {
     s.neighbours.skin = n->number("skin", s.neighbours.skin, Range::non_negative());
     s.neighbours.reorder_every = static_cast<int>(n->integer("reorder_every", s.neighbours.reorder_every, 0, 1 << 20));
-    s.neighbours.half = n->boolean("half", s.neighbours.half);
-    if (s.neighbours.half && !(half_list_covers(s.model) && s.integrator.precision == Precision::fp64)) {
-      n->error("half", kHalfListCovers, "use half = false for this scene");
-    }
     n->finish();
   }
   if (auto o = top.table("output")) read_output(*o, s);

@@ -5,7 +5,6 @@
 // and mixed precision a thirteenth.
 
 #include "kernels/parallel/pair_kernel.hpp"
-#include "kernels/parallel/thread_sums.hpp"
 
 namespace molten::parallel {
 
@@ -15,19 +14,11 @@ using KernelFn = KernelResult (*)(const pair::Constants&, const pair::MixingTabl
 // The kernel for a canonical feature set, or nullptr when none is instantiated.
 KernelFn find_kernel(KernelFeatures f);
 
-// The same on a half list (pair_kernel_half.hpp), for the feature sets
-// half_list_covers(); nullptr for the others.
-using HalfKernelFn = KernelResult (*)(const pair::Constants&, const Box&, const NeighbourList&, ParticleStore&,
-                                      ThreadSums&);
-HalfKernelFn find_half_kernel(KernelFeatures f);
-
 // One slice of the table: the kernels with these force, heat, damping and
 // validity values (nullptr elsewhere). Defined in pair_kernel_impl.hpp and
 // explicitly instantiated once per slice in a generated translation unit
 // (kernels/CMakeLists.txt).
 template <bool Force, bool Heat, bool Damping, Validity V>
 KernelFn find_in_slice(KernelFeatures f);
-template <bool Force, bool Heat, bool Damping, Validity V>
-HalfKernelFn find_half_in_slice(KernelFeatures f);
 
 }  // namespace molten::parallel

@@ -47,28 +47,12 @@ KernelFn by_validity(KernelFeatures f) {
   return nullptr;
 }
 
-template <bool Force, bool Heat, bool Damping>
-HalfKernelFn half_by_validity(KernelFeatures f) {
-  switch (f.validity) {
-    case Validity::error: return find_half_in_slice<Force, Heat, Damping, Validity::error>(f);
-    case Validity::clamp: return find_half_in_slice<Force, Heat, Damping, Validity::clamp>(f);
-    case Validity::gas: return find_half_in_slice<Force, Heat, Damping, Validity::gas>(f);
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 KernelFn find_kernel(KernelFeatures f) {
   if (!f.force) return f.heat ? find_in_slice<false, true, false, Validity::error>(f) : nullptr;
   if (f.heat) return f.damping ? by_validity<true, true, true>(f) : by_validity<true, true, false>(f);
   return f.damping ? by_validity<true, false, true>(f) : by_validity<true, false, false>(f);
-}
-
-HalfKernelFn find_half_kernel(KernelFeatures f) {
-  if (!f.force) return f.heat ? find_half_in_slice<false, true, false, Validity::error>(f) : nullptr;
-  if (f.heat) return f.damping ? half_by_validity<true, true, true>(f) : half_by_validity<true, true, false>(f);
-  return f.damping ? half_by_validity<true, false, true>(f) : half_by_validity<true, false, false>(f);
 }
 
 }  // namespace molten::parallel

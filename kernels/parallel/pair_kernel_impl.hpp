@@ -12,7 +12,6 @@
 
 #include "kernels/parallel/kernel_table.hpp"
 #include "kernels/parallel/pair_kernel.hpp"
-#include "kernels/parallel/pair_kernel_half.hpp"
 #include "kernels/parallel/pair_kernel_vec.hpp"
 
 namespace molten::parallel {
@@ -240,29 +239,6 @@ KernelFn find_in_slice(KernelFeatures f) {
   }
   if (f.pairing == Pairing::mixed) return by_conduction<Force, Heat, Damping, V, Pairing::mixed>(f);
   return by_conduction<Force, Heat, Damping, V, Pairing::uniform>(f);
-}
-
-template <bool Force, bool Heat, bool Damping, Validity V, std::uint32_t I>
-constexpr HalfKernelFn half_table_entry() {
-  constexpr KernelFeatures f = features_from_index(I);
-  if constexpr (f.force == Force && f.heat == Heat && f.damping == Damping && f.validity == V && instantiable(f) &&
-                half_list_covers(f)) {
-    return &pair_kernel_half<f>;
-  } else {
-    return nullptr;
-  }
-}
-
-template <bool Force, bool Heat, bool Damping, Validity V, std::uint32_t... I>
-constexpr std::array<HalfKernelFn, sizeof...(I)> half_table_slice(std::integer_sequence<std::uint32_t, I...>) {
-  return {half_table_entry<Force, Heat, Damping, V, I>()...};
-}
-
-template <bool Force, bool Heat, bool Damping, Validity V>
-HalfKernelFn find_half_in_slice(KernelFeatures f) {
-  static constexpr auto table =
-      half_table_slice<Force, Heat, Damping, V>(std::make_integer_sequence<std::uint32_t, kFeatureCombinations>{});
-  return half_list_covers(f) ? table[feature_index(f)] : nullptr;
 }
 
 }  // namespace molten::parallel

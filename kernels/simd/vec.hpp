@@ -116,14 +116,6 @@ inline Vec<N> gather(const double* col, const std::uint32_t* j) {
   return r;
 }
 
-// N consecutive doubles at p, and back (p need not be aligned).
-inline Vec<4> load(const double* p) {
-  Vec<4> r;
-  __builtin_memcpy(&r.v, p, sizeof(r.v));
-  return r;
-}
-inline void store(double* p, Vec<4> a) { __builtin_memcpy(p, &a.v, sizeof(a.v)); }
-
 // N 32-byte records {a, b, c, d} at indices j[0..N), transposed into the
 // vectors of their a, b, c and d fields: N loads and 2N shuffles.
 template <int N>
@@ -144,22 +136,6 @@ inline void load_transposed<4>(const double* records, const std::uint32_t* j, Ve
   b = Vec<4>(__builtin_shufflevector(t1, t3, 0, 1, 4, 5));
   c = Vec<4>(__builtin_shufflevector(t0, t2, 2, 3, 6, 7));
   d = Vec<4>(__builtin_shufflevector(t1, t3, 2, 3, 6, 7));
-}
-
-// The inverse: lane l of a, b, c and d added to the record at j[l], lane after
-// lane, so that an index repeated within the block adds both lanes.
-inline void add_transposed(double* records, const std::uint32_t* j, Vec<4> a, Vec<4> b, Vec<4> c, Vec<4> d) {
-  using R = Raw<4>::type;
-  const R t0 = __builtin_shufflevector(a.v, b.v, 0, 4, 2, 6);  // a0 b0 a2 b2
-  const R t1 = __builtin_shufflevector(a.v, b.v, 1, 5, 3, 7);  // a1 b1 a3 b3
-  const R t2 = __builtin_shufflevector(c.v, d.v, 0, 4, 2, 6);  // c0 d0 c2 d2
-  const R t3 = __builtin_shufflevector(c.v, d.v, 1, 5, 3, 7);  // c1 d1 c3 d3
-  const R r[4] = {__builtin_shufflevector(t0, t2, 0, 1, 4, 5), __builtin_shufflevector(t1, t3, 0, 1, 4, 5),
-                  __builtin_shufflevector(t0, t2, 2, 3, 6, 7), __builtin_shufflevector(t1, t3, 2, 3, 6, 7)};
-  for (int l = 0; l < 4; ++l) {
-    double* p = records + 4 * static_cast<std::size_t>(j[l]);
-    store(p, Vec<4>(load(p).v + r[l]));
-  }
 }
 
 }  // namespace molten::simd
