@@ -7,6 +7,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <new>
 #include <stdexcept>
@@ -146,6 +147,14 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   const double range2 = range() * range();
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
+  // A pair's raw difference moves by at most the skin before the next build
+  // (each end by skin/2), and positions are wrapped only at a build: a pair
+  // whose raw |d| along every periodic axis is within L/2 - skin now (less a
+  // margin for round-off) has a zero minimum-image shift until then.
+  double near[3];
+  for (int a = 0; a < 3; ++a) {
+    near[a] = box.periodic(a) ? 0.5 * L[a] * (1.0 - 1e-9) - settings_.skin : std::numeric_limits<double>::infinity();
+  }
   const std::uint32_t* order = grid_.cell_order().data();
 
   // Coordinates in cell order: a cell's candidates are contiguous, so their
@@ -170,6 +179,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   std::vector<int> block_thread(blocks);
   std::vector<std::size_t> block_start(blocks), block_base(blocks + 1, 0);
   offsets_.assign(n + 1, 0);
+  wraps_.resize(n);
 #pragma omp parallel
   {
     RowBuffer& rows = buffers[static_cast<std::size_t>(omp_get_thread_num())];
@@ -207,6 +217,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
         const double xi = x[i], yi = y[i], zi = z[i];
         std::uint32_t* out = rows.reserve_tail(candidates);
         std::size_t count = 0;
+        bool wraps = false;
         for (int r = 0; r < nranges; ++r) {
           for (std::size_t k0 = ranges[2 * r]; k0 < ranges[2 * r + 1]; k0 += kTile) {
             const std::size_t m = std::min(kTile, ranges[2 * r + 1] - k0);
@@ -214,21 +225,25 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
             const std::uint32_t* cj = order + k0;
             // Bit t says candidate t is kept: computed in SIMD, then only the
             // kept ones (about one in seven) are visited.
-            std::uint64_t kept = 0;
-#pragma omp simd reduction(| : kept)
+            std::uint64_t kept = 0, far = 0;
+#pragma omp simd reduction(| : kept, far)
             for (std::size_t t = 0; t < m; ++t) {
               double dx = cx[t] - xi, dy = cy[t] - yi, dz = cz[t] - zi;
+              const bool raw_far = (std::abs(dx) > near[0]) | (std::abs(dy) > near[1]) | (std::abs(dz) > near[2]);
               dx -= L[0] * std::nearbyint(dx * iL[0]);
               dy -= L[1] * std::nearbyint(dy * iL[1]);
               dz -= L[2] * std::nearbyint(dz * iL[2]);
               const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (cj[t] != i);
               kept |= static_cast<std::uint64_t>(in_range) << t;
+              far |= static_cast<std::uint64_t>(raw_far) << t;
             }
+            wraps = wraps || (kept & far) != 0;
             for (; kept != 0; kept &= kept - 1) out[count++] = cj[std::countr_zero(kept)];
           }
         }
         rows.advance(count);
         offsets_[i + 1] = count;
+        wraps_[i] = static_cast<std::uint8_t>(wraps);
       }
       block_base[b + 1] = rows.size() - block_start[b];
     }
@@ -261,6 +276,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
 
 std::size_t NeighbourList::bytes() const {
   return grid_.bytes() + offsets_.capacity() * sizeof(std::size_t) + indices_.capacity() * sizeof(std::uint32_t) +
+         wraps_.capacity() * sizeof(std::uint8_t) +
          (x0_.capacity() + y0_.capacity() + z0_.capacity()) * sizeof(double);
 }
 

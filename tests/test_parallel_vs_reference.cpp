@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <unordered_map>
 
 #include "core/simulation.hpp"
@@ -50,11 +51,18 @@ std::vector<Variant> variants() {
   return v;
 }
 
-void compare_one_evaluation(const System& system, const Variant& variant) {
+// `move` runs on both stores after the list build, as the drift does between builds.
+void compare_one_evaluation(const System& system, const Variant& variant,
+                            const std::function<void(ParticleStore&)>& move = {}) {
   SCOPED_TRACE(variant.name);
   ParticleStore par = system.store, ref = system.store;
   NeighbourList list(variant.model.cutoff(), {0.2, 0});
   list.build(par, system.box);
+  if (move) {
+    move(par);
+    move(ref);
+    ASSERT_FALSE(list.needs_rebuild(par, system.box));
+  }
   const ParallelPairKernel kernel(variant.model);
   const KernelResult rp = kernel(select_features(variant.model, {true, true, true}, false), system.box, list, par);
   const KernelResult rr = reference::pair_kernel(variant.model, system.box, ref);
@@ -80,6 +88,36 @@ void compare_one_evaluation(const System& system, const Variant& variant) {
 TEST(ParallelVsReference, PeriodicBlockOneEvaluation) {
   const System s = testing::fcc_system(9, true, 1.5, 0.08);  // 2916 particles
   for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, ParticlesAcrossTheFacesBetweenBuilds) {
+  // Positions are wrapped only at a build: particles that drift out through a
+  // periodic face keep their raw coordinates until the next one, and the rows
+  // NeighbourList::wraps() marks must still take the minimum image. Every
+  // particle within 0.3 of a face moves 0.09 (under skin/2) outwards.
+  const System s = testing::fcc_system(9, true, 1.5, 0.08);
+  const auto outwards = [&s](ParticleStore& store) {
+    double* c[3] = {store.x.data(), store.y.data(), store.z.data()};
+    std::size_t crossed = 0;
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      for (int a = 0; a < 3; ++a) {
+        const double lo = s.box.lo()[a], hi = s.box.hi()[a];
+        const double x = s.box.wrap(c[a][i], a);
+        if (x - lo < 0.3) {
+          c[a][i] -= 0.09;
+          crossed += x - lo < 0.09 ? 1 : 0;
+          break;
+        }
+        if (hi - x < 0.3) {
+          c[a][i] += 0.09;
+          crossed += hi - x < 0.09 ? 1 : 0;
+          break;
+        }
+      }
+    }
+    ASSERT_GT(crossed, 50u) << "some particles should leave the box";
+  };
+  for (const Variant& v : variants()) compare_one_evaluation(s, v, outwards);
 }
 
 TEST(ParallelVsReference, OpenBlockOneEvaluation) {

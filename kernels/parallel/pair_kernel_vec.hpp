@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 #include "kernels/parallel/pair_kernel.hpp"
@@ -87,14 +88,17 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
       const Vec n_i = symmetric ? n_nb[i] : 0.0;
       Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
 
-      // N pairs (i, j[l]); lanes outside `live` add nothing.
-      auto block = [&](const std::uint32_t* j, Mask live) {
+      // N pairs (i, j[l]); lanes outside `live` add nothing. Without `wrap`
+      // the row's minimum-image shifts are all zero (NeighbourList::wraps).
+      auto block = [&](auto wrap, const std::uint32_t* j, Mask live) __attribute__((always_inline)) {
         Vec xj, yj, zj, psi_j;
         simd::load_transposed(rec, j, xj, yj, zj, psi_j);
         Vec dx = xj - xi, dy = yj - yi, dz = zj - zi;
-        dx -= Lx * simd::round_nearest(dx * iLx);
-        dy -= Ly * simd::round_nearest(dy * iLy);
-        dz -= Lz * simd::round_nearest(dz * iLz);
+        if constexpr (decltype(wrap)::value) {
+          dx -= Lx * simd::round_nearest(dx * iLx);
+          dy -= Ly * simd::round_nearest(dy * iLy);
+          dz -= Lz * simd::round_nearest(dz * iLz);
+        }
         const Vec r2 = dx * dx + dy * dy + dz * dz;
         const Mask inside = (r2 < g.cutoff2) & live;
         members += simd::select(inside, Vec(1.0), zero);
@@ -123,14 +127,22 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
 
       const std::uint32_t* row = list.row(i);
       const std::uint32_t count = list.count(i);
-      std::uint32_t k = 0;
-      for (; k + N <= count; k += N) block(row + k, simd::first_lanes<N>(N));
-      if (k < count) {
-        // The last block's empty lanes repeat its first neighbour, so they
-        // compute finite values that the mask then drops.
-        std::uint32_t j[N];
-        for (std::uint32_t l = 0; l < N; ++l) j[l] = row[k + l < count ? k + l : k];
-        block(j, simd::first_lanes<N>(count - k));
+      auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
+        std::uint32_t k = 0;
+        for (; k + N <= count; k += N) block(wrap, row + k, simd::first_lanes<N>(N));
+        if (k < count) {
+          // The last block's empty lanes repeat its first neighbour, so they
+          // compute finite values that the mask then drops.
+          std::uint32_t j[N];
+          for (std::uint32_t l = 0; l < N; ++l) j[l] = row[k + l < count ? k + l : k];
+          block(wrap, j, simd::first_lanes<N>(count - k));
+        }
+      };
+      // Once per row, outside the pair loop: most rows are away from the faces.
+      if (list.wraps(i)) {
+        blocks_of_row(std::true_type{});
+      } else {
+        blocks_of_row(std::false_type{});
       }
 
       const double members_i = simd::horizontal_sum(members);
