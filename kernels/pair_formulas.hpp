@@ -186,8 +186,7 @@ using WeightValue = WeightValueIn<double>;
 // w = 2t^3 - 3t^2 + 1, w' = 6t(t - 1)/(r_b - r_a). w and w' are continuous at both ends.
 template <typename R>
 inline WeightValueIn<R> cubic_weight(R r, const GeometryIn<R>& g) {
-  R t = (r - g.r_a) * g.inv_width;
-  t = select(t < R(0), R(0), select(t > R(1), R(1), t));
+  const R t = simd::max(simd::min((r - g.r_a) * g.inv_width, R(1)), R(0));
   return {R(1) + t * t * (R(2) * t - R(3)), R(6) * t * (t - R(1)) * g.inv_width};
 }
 

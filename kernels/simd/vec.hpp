@@ -73,6 +73,28 @@ inline Vec<N> select(Mask<N> m, Vec<N> a, Vec<N> b) { return Vec<N>(m.m ? a.v : 
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline float select(bool m, float a, float b) { return m ? a : b; }
 
+// a < b ? a : b and a > b ? a : b, lane by lane (a NaN in a gives b), with
+// scalar twins below. GCC 12 writes the vector conditional as two compares and
+// blends; vminpd / vmaxpd are that operation in one instruction.
+inline Vec<4> min(Vec<4> a, Vec<4> b) {
+#ifdef __AVX__
+  return Vec<4>(__builtin_ia32_minpd256(a.v, b.v));
+#else
+  return Vec<4>(a.v < b.v ? a.v : b.v);
+#endif
+}
+inline Vec<4> max(Vec<4> a, Vec<4> b) {
+#ifdef __AVX__
+  return Vec<4>(__builtin_ia32_maxpd256(a.v, b.v));
+#else
+  return Vec<4>(a.v > b.v ? a.v : b.v);
+#endif
+}
+inline double min(double a, double b) { return a < b ? a : b; }
+inline double max(double a, double b) { return a > b ? a : b; }
+inline float min(float a, float b) { return a < b ? a : b; }
+inline float max(float a, float b) { return a > b ? a : b; }
+
 template <int N>
 inline Vec<N> sqrt(Vec<N> a) {
   Vec<N> r;
