@@ -58,8 +58,20 @@ void heat_euler(ParticleStore& s, double dt) {
 
 std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
   const std::size_t n = s.size();
-  const double* columns[] = {s.x.data(),  s.y.data(),  s.z.data(),  s.vx.data(), s.vy.data(),       s.vz.data(),
-                             s.fx.data(), s.fy.data(), s.fz.data(), s.psi.data(), s.heat_rate.data()};
+  // 0 * v is +-0 for a finite v and NaN for an infinite or NaN one, so one sum
+  // tells whether any value may be non-finite: a streaming pass that
+  // vectorises, run every step. The search below runs only after a hit (or
+  // where the finite values' sum overflowed, and then finds none).
+  const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *vx = s.vx.data(), *vy = s.vy.data(),
+               *vz = s.vz.data(), *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *psi = s.psi.data(),
+               *rate = s.heat_rate.data();
+  double probe = 0.0;
+#pragma omp parallel for simd schedule(static) reduction(+ : probe)
+  for (std::size_t i = 0; i < n; ++i) {
+    probe += 0.0 * (x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + fx[i] + fy[i] + fz[i] + psi[i] + rate[i]);
+  }
+  if (!std::isnan(probe)) return std::nullopt;
+  const double* columns[] = {x, y, z, vx, vy, vz, fx, fy, fz, psi, rate};
   const char* names[] = {"position x", "position y", "position z", "velocity x", "velocity y", "velocity z",
                          "force x",    "force y",    "force z",    "psi",        "heat rate"};
   std::size_t first = std::numeric_limits<std::size_t>::max();
