@@ -24,6 +24,7 @@ constexpr double kStoreColumns = 14 * sizeof(double) + sizeof(std::int32_t) + si
 constexpr double kPairRecords = 4 * sizeof(double);
 constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 3 * sizeof(double)         // position at the last build
+                              + sizeof(std::uint8_t)       // whether the row may need an image
                               + 2 * sizeof(std::uint32_t)  // grid: cell of each particle, cell order
                               + CellGrid::max_cells_per_particle * sizeof(std::size_t);  // cell starts, at the cap
 constexpr double kBond = 2 * sizeof(ParticleId);

@@ -4,7 +4,8 @@
 // Full lists: particle i lists every j with |x_j - x_i| < cutoff + skin, so all
 // of i's sums are written by the one thread that owns i, and results do not
 // depend on the thread count. Storage is CSR: offsets (N + 1, 64-bit) and
-// neighbour indices (32-bit), in cell-scan order, which is deterministic.
+// neighbour indices (32-bit), in cell-scan order, which is deterministic, and
+// one byte per row saying whether it may need a periodic image (wraps()).
 // Kernels see the list only through count(i) / neighbour(i, k) and the raw
 // row pointers behind them.
 

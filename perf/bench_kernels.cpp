@@ -38,6 +38,9 @@ void pair_counters(benchmark::State& state, const Workload& w, double useful) {
   state.counters["ns_per_pair"] = ns_per(listed);
   state.counters["ns_per_useful_pair"] = ns_per(useful);
   state.counters["particles_per_s"] = per_second(n);
+  std::size_t wrapping = 0;
+  for (std::size_t i = 0; i < w.size(); ++i) wrapping += w.list.wraps(i) ? 1 : 0;
+  state.counters["rows_wrapping"] = static_cast<double>(wrapping) / n;  // rows that take the minimum image
 }
 
 void kernel_parallel(benchmark::State& state, int cells, int threads, bool heat, Precision precision) {
