@@ -101,7 +101,9 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
         }
         const Vec r2 = dx * dx + dy * dy + dz * dz;
         const Mask inside = (r2 < g.cutoff2) & live;
-        members += simd::select(inside, Vec(1.0), zero);
+        // Sums as select(inside, sum + term, sum): one masked add or FMA each
+        // (AVX-512), where select(inside, term, 0) added a blend or a multiply.
+        members = simd::select(inside, members + 1.0, members);
         if constexpr (F.force) {
           const Vec e = F.thermoelastic ? pair::depth(psi_i, psi_j, cv.two_h_e_o, cv.inv_2h) : cv.e_o;
           const pair::PairTermsIn<Vec> t =
@@ -112,16 +114,15 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
                                   (simd::gather<N>(vz, j) - vzi) * dz;
             f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, g, cv);
           }
-          const Vec fr = simd::select(inside, f_over_r, zero);
-          fxi += fr * dx;
-          fyi += fr * dy;
-          fzi += fr * dz;
-          if constexpr (F.energy) energy_i += simd::select(inside, 0.5 * t.energy, zero);
+          fxi = simd::select(inside, fxi + f_over_r * dx, fxi);
+          fyi = simd::select(inside, fyi + f_over_r * dy, fyi);
+          fzi = simd::select(inside, fzi + f_over_r * dz, fzi);
+          if constexpr (F.energy) energy_i = simd::select(inside, energy_i + 0.5 * t.energy, energy_i);
         }
         if constexpr (F.heat) {
           Vec g_ij = pair::heat_term(theta_i, simd::gather<N>(theta, j), r2);
           if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, simd::gather<N>(n_nb, j));
-          heat += simd::select(inside, g_ij, zero);
+          heat = simd::select(inside, heat + g_ij, heat);
         }
       };
 
