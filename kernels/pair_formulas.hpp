@@ -187,7 +187,7 @@ using WeightValue = WeightValueIn<double>;
 template <typename R>
 inline WeightValueIn<R> cubic_weight(R r, const GeometryIn<R>& g) {
   const R t = simd::max(simd::min((r - g.r_a) * g.inv_width, R(1)), R(0));
-  return {R(1) + t * t * (R(2) * t - R(3)), R(6) * t * (t - R(1)) * g.inv_width};
+  return {R(1) + t * t * (R(2) * t - R(3)), (R(6) * g.inv_width) * t * (t - R(1))};
 }
 
 template <typename R>
