@@ -147,13 +147,22 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   const double range2 = range() * range();
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
-  // A pair's raw difference moves by at most the skin before the next build
-  // (each end by skin/2), and positions are wrapped only at a build: a pair
-  // whose raw |d| along every periodic axis is within L/2 - skin now (less a
-  // margin for round-off) has a zero minimum-image shift until then.
-  double near[3];
+  // Row i may need a periodic image before the next build only if i is within
+  // the list range of a periodic face, where a neighbour may sit across it.
+  // Otherwise each pair's raw |d| is below the range now and, positions being
+  // wrapped only at a build and each end moving at most skin/2, below
+  // range + skin <= L/2 until the next one: a zero shift. In a box shorter
+  // than that along an axis, every row is marked. Margins cover round-off.
+  const double reach = range() * (1.0 + 1e-9);
+  double face_lo[3], face_hi[3];
   for (int a = 0; a < 3; ++a) {
-    near[a] = box.periodic(a) ? 0.5 * L[a] * (1.0 - 1e-9) - settings_.skin : std::numeric_limits<double>::infinity();
+    const bool every_row = box.periodic(a) && 0.5 * L[a] * (1.0 - 1e-9) < reach + settings_.skin;
+    face_lo[a] = !box.periodic(a) ? -std::numeric_limits<double>::infinity()
+                 : every_row      ? std::numeric_limits<double>::infinity()
+                                  : box.lo()[a] + reach;
+    face_hi[a] = !box.periodic(a) ? std::numeric_limits<double>::infinity()
+                 : every_row      ? -std::numeric_limits<double>::infinity()
+                                  : box.hi()[a] - reach;
   }
   const std::uint32_t* order = grid_.cell_order().data();
 
@@ -217,7 +226,6 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
         const double xi = x[i], yi = y[i], zi = z[i];
         std::uint32_t* out = rows.reserve_tail(candidates);
         std::size_t count = 0;
-        bool wraps = false;
         for (int r = 0; r < nranges; ++r) {
           for (std::size_t k0 = ranges[2 * r]; k0 < ranges[2 * r + 1]; k0 += kTile) {
             const std::size_t m = std::min(kTile, ranges[2 * r + 1] - k0);
@@ -225,25 +233,23 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
             const std::uint32_t* cj = order + k0;
             // Bit t says candidate t is kept: computed in SIMD, then only the
             // kept ones (about one in seven) are visited.
-            std::uint64_t kept = 0, far = 0;
-#pragma omp simd reduction(| : kept, far)
+            std::uint64_t kept = 0;
+#pragma omp simd reduction(| : kept)
             for (std::size_t t = 0; t < m; ++t) {
               double dx = cx[t] - xi, dy = cy[t] - yi, dz = cz[t] - zi;
-              const bool raw_far = (std::abs(dx) > near[0]) | (std::abs(dy) > near[1]) | (std::abs(dz) > near[2]);
               dx -= L[0] * std::nearbyint(dx * iL[0]);
               dy -= L[1] * std::nearbyint(dy * iL[1]);
               dz -= L[2] * std::nearbyint(dz * iL[2]);
               const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (cj[t] != i);
               kept |= static_cast<std::uint64_t>(in_range) << t;
-              far |= static_cast<std::uint64_t>(raw_far) << t;
             }
-            wraps = wraps || (kept & far) != 0;
             for (; kept != 0; kept &= kept - 1) out[count++] = cj[std::countr_zero(kept)];
           }
         }
         rows.advance(count);
         offsets_[i + 1] = count;
-        wraps_[i] = static_cast<std::uint8_t>(wraps);
+        wraps_[i] = static_cast<std::uint8_t>((xi < face_lo[0]) | (xi > face_hi[0]) | (yi < face_lo[1]) |
+                                              (yi > face_hi[1]) | (zi < face_lo[2]) | (zi > face_hi[2]));
       }
       block_base[b + 1] = rows.size() - block_start[b];
     }

@@ -55,7 +55,8 @@ class NeighbourList {
   [[nodiscard]] const std::uint32_t* row(std::size_t i) const { return indices_.data() + offsets_[i]; }
   [[nodiscard]] std::size_t pair_entries() const { return indices_.size(); }
   // False when every pair of row i has a zero minimum-image shift until the
-  // next build, so a kernel may take x_j - x_i as it is (bitwise the same).
+  // next build (i is more than the range from every periodic face at the
+  // build), so a kernel may take x_j - x_i as it is, bitwise the same.
   [[nodiscard]] bool wraps(std::size_t i) const { return wraps_[i] != 0; }
 
   [[nodiscard]] double cutoff() const { return cutoff_; }
@@ -77,7 +78,7 @@ class NeighbourList {
   CellGrid grid_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> indices_;
-  std::vector<std::uint8_t> wraps_;    // per row: some pair may cross a periodic face before the next build
+  std::vector<std::uint8_t> wraps_;    // per row: i within the range of a periodic face at the build
   std::vector<double> x0_, y0_, z0_;   // positions at the last build
 };
 

@@ -125,31 +125,27 @@ TEST(NeighbourList, RebuildsOnlyAfterHalfSkinDisplacement) {
   EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
 }
 
-// Along each periodic axis, the largest raw |x_j - x_i| over row i's pairs.
-Vec3 widest_raw_pair(const ParticleStore& store, const NeighbourList& list, std::size_t i) {
-  Vec3 widest = Vec3::Zero();
-  for (std::uint32_t k = 0; k < list.count(i); ++k) {
-    widest = widest.cwiseMax((store.position(list.neighbour(i, k)) - store.position(i)).cwiseAbs());
-  }
-  return widest;
-}
-
 TEST(NeighbourList, RowsAwayFromThePeriodicFacesNeedNoImage) {
-  // wraps(i) is false exactly when every pair of row i is within L/2 - skin
-  // along each axis (raw), so its minimum-image shift stays zero while each
-  // particle moves up to skin/2: the kernels then skip the shift.
+  // wraps(i) marks the rows of particles within the list range of a periodic
+  // face; every pair of any other row keeps a zero minimum-image shift while
+  // each particle moves up to skin/2, so the kernels may skip the shift there.
   System s = testing::fcc_system(10, true, 1.0, 0.05);
   const double skin = 0.2;
   NeighbourList list(std::sqrt(3.0), {skin, 0});
   list.build(s.store, s.box);
-  const Vec3 near = 0.5 * s.box.lengths() - Vec3::Constant(skin);
+  const double range = list.range();
   std::size_t marked = 0;
   for (std::size_t i = 0; i < s.store.size(); ++i) {
-    const bool far = (widest_raw_pair(s.store, list, i).array() > near.array() * (1.0 - 1e-9)).any();
-    ASSERT_EQ(list.wraps(i), far) << "particle " << i;
+    const Vec3 x = s.store.position(i);
+    const bool near_face = ((x - s.box.lo()).array() < range).any() || ((s.box.hi() - x).array() < range).any();
+    ASSERT_EQ(list.wraps(i), near_face) << "particle " << i;
     marked += list.wraps(i) ? 1 : 0;
+    if (list.wraps(i)) continue;
+    for (std::uint32_t k = 0; k < list.count(i); ++k) {
+      const Vec3 d = s.store.position(list.neighbour(i, k)) - x;
+      ASSERT_LT(d.cwiseAbs().maxCoeff(), range) << "pair " << i << ", " << list.neighbour(i, k);
+    }
   }
-  // A particle within the list range (1.93) of a face has a pair across it:
   // 1 - (1 - 2 * 1.93 / L)^3 = 0.62 of the rows at L = 10 sqrt(2).
   EXPECT_GT(marked, s.store.size() / 2);
   EXPECT_LT(marked, 3 * s.store.size() / 4);
@@ -171,7 +167,11 @@ TEST(NeighbourList, RowsAwayFromThePeriodicFacesNeedNoImage) {
     }
   }
 
-  // An open box has no images.
+  // A box shorter than 2 (range + skin) marks every row; an open box none.
+  System small = testing::fcc_system(3, true, 1.0, 0.05);
+  ASSERT_LT(0.5 * small.box.lengths().minCoeff(), range + skin);
+  list.build(small.store, small.box);
+  for (std::size_t i = 0; i < small.store.size(); ++i) ASSERT_TRUE(list.wraps(i));
   System open = testing::fcc_system(10, false, 1.0, 0.05);
   list.build(open.store, open.box);
   for (std::size_t i = 0; i < open.store.size(); ++i) ASSERT_FALSE(list.wraps(i));
