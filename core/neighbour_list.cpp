@@ -23,20 +23,18 @@ NeighbourList::NeighbourList(double cutoff, NeighbourSettings settings) : cutoff
   if (settings.reorder_every < 0) throw std::invalid_argument("neighbour list: reorder_every must be >= 0");
 }
 
-bool NeighbourList::needs_rebuild(const ParticleStore& store, const Box& box) const {
+bool NeighbourList::needs_rebuild(const ParticleStore& store) const {
   const std::size_t n = store.size();
   if (builds_ == 0 || n != x0_.size()) return true;
   const double limit2 = 0.25 * settings_.skin * settings_.skin;
-  const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
-  const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
   const double *x = store.x.data(), *y = store.y.data(), *z = store.z.data();
   int moved = 0;
+  // The raw displacement, no minimum image: positions are wrapped only at a
+  // build, and a jump by a box length must rebuild too, since the rows that
+  // wraps() leaves unmarked take x_j - x_i without an image.
 #pragma omp parallel for schedule(static) reduction(| : moved)
   for (std::size_t i = 0; i < n; ++i) {
-    double dx = x[i] - x0_[i], dy = y[i] - y0_[i], dz = z[i] - z0_[i];
-    dx -= L[0] * std::nearbyint(dx * iL[0]);
-    dy -= L[1] * std::nearbyint(dy * iL[1]);
-    dz -= L[2] * std::nearbyint(dz * iL[2]);
+    const double dx = x[i] - x0_[i], dy = y[i] - y0_[i], dz = z[i] - z0_[i];
     // A NaN displacement compares false and so is left to the integrator's check.
     moved |= static_cast<int>(dx * dx + dy * dy + dz * dz > limit2);
   }
@@ -44,7 +42,7 @@ bool NeighbourList::needs_rebuild(const ParticleStore& store, const Box& box) co
 }
 
 bool NeighbourList::update(ParticleStore& store, const Box& box) {
-  if (!needs_rebuild(store, box)) return false;
+  if (!needs_rebuild(store)) return false;
   build(store, box);
   return true;
 }
@@ -150,19 +148,31 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // Row i may need a periodic image before the next build only if i is within
   // the list range of a periodic face, where a neighbour may sit across it.
   // Otherwise each pair's raw |d| is below the range now and, positions being
-  // wrapped only at a build and each end moving at most skin/2, below
-  // range + skin <= L/2 until the next one: a zero shift. In a box shorter
-  // than that along an axis, every row is marked. Margins cover round-off.
-  const double reach = range() * (1.0 + 1e-9);
+  // wrapped only at a build and each end moving at most skin/2 (raw,
+  // needs_rebuild), below range + skin <= L/2 until the next one: a zero shift.
+  // Every row is marked along an axis shorter than that, or where a position
+  // lies outside the box (a resumed build from another box). `slack` covers
+  // round-off, in the range and in the coordinates.
+  const double inf = std::numeric_limits<double>::infinity();
   double face_lo[3], face_hi[3];
   for (int a = 0; a < 3; ++a) {
-    const bool every_row = box.periodic(a) && 0.5 * L[a] * (1.0 - 1e-9) < reach + settings_.skin;
-    face_lo[a] = !box.periodic(a) ? -std::numeric_limits<double>::infinity()
-                 : every_row      ? std::numeric_limits<double>::infinity()
-                                  : box.lo()[a] + reach;
-    face_hi[a] = !box.periodic(a) ? std::numeric_limits<double>::infinity()
-                 : every_row      ? -std::numeric_limits<double>::infinity()
-                                  : box.hi()[a] - reach;
+    if (!box.periodic(a)) {
+      face_lo[a] = -inf, face_hi[a] = inf;
+      continue;
+    }
+    const double lo = box.lo()[a], hi = box.hi()[a];
+    const double slack = 1e-9 * range() + 1e-12 * (std::abs(lo) + std::abs(hi));
+    const double* c = a == 0 ? x : a == 1 ? y : z;
+    double c_min = inf, c_max = -inf;
+#pragma omp parallel for simd schedule(static) reduction(min : c_min) reduction(max : c_max)
+    for (std::size_t i = 0; i < n; ++i) {
+      c_min = std::min(c_min, c[i]);
+      c_max = std::max(c_max, c[i]);
+    }
+    const bool every_row = 0.5 * L[a] < range() + settings_.skin + slack || c_min < lo - 0.5 * slack ||
+                           c_max > hi + 0.5 * slack;
+    face_lo[a] = every_row ? inf : lo + range() + slack;
+    face_hi[a] = every_row ? -inf : hi - range() - slack;
   }
   const std::uint32_t* order = grid_.cell_order().data();
 

@@ -29,9 +29,9 @@ class NeighbourList {
   NeighbourList() = default;
   NeighbourList(double cutoff, NeighbourSettings settings);
 
-  // True when any particle has moved more than skin/2 (minimum image) since the
+  // True when any particle has moved more than skin/2 (raw, no image) since the
   // last build, when the particle count changed, or before the first build.
-  [[nodiscard]] bool needs_rebuild(const ParticleStore& store, const Box& box) const;
+  [[nodiscard]] bool needs_rebuild(const ParticleStore& store) const;
   // Wraps positions into the periodic box, reorders the store every
   // reorder_every builds (ids survive), then builds the lists. Parallel (OpenMP).
   void build(ParticleStore& store, const Box& box);
@@ -54,9 +54,10 @@ class NeighbourList {
   [[nodiscard]] std::uint32_t neighbour(std::size_t i, std::uint32_t k) const { return indices_[offsets_[i] + k]; }
   [[nodiscard]] const std::uint32_t* row(std::size_t i) const { return indices_.data() + offsets_[i]; }
   [[nodiscard]] std::size_t pair_entries() const { return indices_.size(); }
-  // False when every pair of row i has a zero minimum-image shift until the
-  // next build (i is more than the range from every periodic face at the
-  // build), so a kernel may take x_j - x_i as it is, bitwise the same.
+  // False only when every pair of row i keeps a zero minimum-image shift
+  // until the next build, as long as particles move continuously between
+  // builds (i is more than the range from every periodic face at the build),
+  // so a kernel may take x_j - x_i as it is, bitwise the same.
   [[nodiscard]] bool wraps(std::size_t i) const { return wraps_[i] != 0; }
 
   [[nodiscard]] double cutoff() const { return cutoff_; }
@@ -78,7 +79,7 @@ class NeighbourList {
   CellGrid grid_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> indices_;
-  std::vector<std::uint8_t> wraps_;    // per row: i within the range of a periodic face at the build
+  std::vector<std::uint8_t> wraps_;    // per row: i near a periodic face at the build, or every row (wraps())
   std::vector<double> x0_, y0_, z0_;   // positions at the last build
 };
 

@@ -18,7 +18,7 @@ namespace molten::pair {
 
 // The formulas below are templates in their arithmetic type R: double, float
 // or simd::Vec<N> (N pairs at once). They call sqrt and select unqualified,
-// so each type finds its own.
+// so each type finds its own, and simd::min / simd::max, which have both.
 using simd::select;
 using simd::sqrt;
 using std::sqrt;
@@ -186,7 +186,8 @@ using WeightValue = WeightValueIn<double>;
 // w = 2t^3 - 3t^2 + 1, w' = 6t(t - 1)/(r_b - r_a). w and w' are continuous at both ends.
 template <typename R>
 inline WeightValueIn<R> cubic_weight(R r, const GeometryIn<R>& g) {
-  const R t = simd::max(simd::min((r - g.r_a) * g.inv_width, R(1)), R(0));
+  // max(0, min(1, x)): the same value as 0 if x < 0, 1 if x > 1, else x, for every x.
+  const R t = simd::max(R(0), simd::min(R(1), (r - g.r_a) * g.inv_width));
   return {R(1) + t * t * (R(2) * t - R(3)), (R(6) * g.inv_width) * t * (t - R(1))};
 }
 

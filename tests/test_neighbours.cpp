@@ -112,17 +112,18 @@ TEST(NeighbourList, NonFinitePositionIsAClearError) {
 TEST(NeighbourList, RebuildsOnlyAfterHalfSkinDisplacement) {
   System s = testing::fcc_system(4, true, 1.0, 0.0);
   NeighbourList list(std::sqrt(3.0), {0.2, 0});
-  EXPECT_TRUE(list.needs_rebuild(s.store, s.box));
+  EXPECT_TRUE(list.needs_rebuild(s.store));
   list.build(s.store, s.box);
-  EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
+  EXPECT_FALSE(list.needs_rebuild(s.store));
   s.store.y[17] += 0.099;
-  EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
+  EXPECT_FALSE(list.needs_rebuild(s.store));
   s.store.y[17] += 0.002;
-  EXPECT_TRUE(list.needs_rebuild(s.store, s.box));
-  // A wrap across the periodic boundary is no displacement.
+  EXPECT_TRUE(list.needs_rebuild(s.store));
+  // A jump by a box length is a displacement: only a build wraps positions,
+  // and the rows wraps() leaves unmarked take x_j - x_i without an image.
   list.build(s.store, s.box);
   s.store.x[3] += s.box.lengths()[0];
-  EXPECT_FALSE(list.needs_rebuild(s.store, s.box));
+  EXPECT_TRUE(list.needs_rebuild(s.store));
 }
 
 TEST(NeighbourList, RowsAwayFromThePeriodicFacesNeedNoImage) {
@@ -158,7 +159,7 @@ TEST(NeighbourList, RowsAwayFromThePeriodicFacesNeedNoImage) {
     const Vec3 x = s.store.position(i) + 0.4999 * skin * dir;
     s.store.x[i] = x[0], s.store.y[i] = x[1], s.store.z[i] = x[2];
   }
-  ASSERT_FALSE(list.needs_rebuild(s.store, s.box));
+  ASSERT_FALSE(list.needs_rebuild(s.store));
   for (std::size_t i = 0; i < s.store.size(); ++i) {
     if (list.wraps(i)) continue;
     for (std::uint32_t k = 0; k < list.count(i); ++k) {
@@ -167,7 +168,16 @@ TEST(NeighbourList, RowsAwayFromThePeriodicFacesNeedNoImage) {
     }
   }
 
-  // A box shorter than 2 (range + skin) marks every row; an open box none.
+  // Built positions outside the box (a build resumed in another box) mark
+  // every row; so does a box shorter than 2 (range + skin); an open box none.
+  {
+    NeighbourList resumed(std::sqrt(3.0), {skin, 0});
+    std::vector<double> x0(s.store.x.begin(), s.store.x.end()), y0(s.store.y.begin(), s.store.y.end()),
+        z0(s.store.z.begin(), s.store.z.end());
+    x0[7] = s.box.hi()[0] + 0.5;
+    resumed.restore(s.store, s.box, x0, y0, z0, 1);
+    for (std::size_t i = 0; i < s.store.size(); ++i) ASSERT_TRUE(resumed.wraps(i));
+  }
   System small = testing::fcc_system(3, true, 1.0, 0.05);
   ASSERT_LT(0.5 * small.box.lengths().minCoeff(), range + skin);
   list.build(small.store, small.box);

@@ -61,7 +61,7 @@ void compare_one_evaluation(const System& system, const Variant& variant,
   if (move) {
     move(par);
     move(ref);
-    ASSERT_FALSE(list.needs_rebuild(par, system.box));
+    ASSERT_FALSE(list.needs_rebuild(par));
   }
   const ParallelPairKernel kernel(variant.model);
   const KernelResult rp = kernel(select_features(variant.model, {true, true, true}, false), system.box, list, par);
@@ -115,7 +115,7 @@ TEST(ParallelVsReference, ParticlesAcrossTheFacesBetweenBuilds) {
         }
       }
     }
-    ASSERT_GT(crossed, 50u) << "some particles should leave the box";
+    EXPECT_GT(crossed, 50u) << "some particles should leave the box";
   };
   for (const Variant& v : variants()) compare_one_evaluation(s, v, outwards);
 }

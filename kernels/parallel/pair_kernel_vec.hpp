@@ -72,8 +72,9 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   const pair::GeometryIn<Vec>& g = cv.geometry;
   const Vec zero = 0.0;
 
-  // The same blocks as the omp simd kernel, written out: wrapped in a lambda
-  // the rows ran 1.3-1.5 times slower under GCC 12 (docs/performance.md).
+  // The same blocks as the omp simd kernel, written out. The lambdas in the
+  // row are always_inline: the rows in a plain lambda ran 1.3-1.5 times
+  // slower under GCC 12 (docs/performance.md).
   const std::size_t blocks = (n + kEnergyBlock - 1) / kEnergyBlock;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
 

@@ -73,9 +73,10 @@ inline Vec<N> select(Mask<N> m, Vec<N> a, Vec<N> b) { return Vec<N>(m.m ? a.v : 
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline float select(bool m, float a, float b) { return m ? a : b; }
 
-// a < b ? a : b and a > b ? a : b, lane by lane (a NaN in a gives b), with
-// scalar twins below. GCC 12 writes the vector conditional as two compares and
-// blends; vminpd / vmaxpd are that operation in one instruction.
+// a < b ? a : b and a > b ? a : b, lane by lane (where the comparison is
+// false, with a NaN or equal values, the result is b), with scalar twins
+// below. GCC 12 writes the vector conditional as a compare and a blend;
+// vminpd / vmaxpd (AVX) are that operation in one instruction.
 inline Vec<4> min(Vec<4> a, Vec<4> b) {
 #ifdef __AVX__
   return Vec<4>(__builtin_ia32_minpd256(a.v, b.v));
