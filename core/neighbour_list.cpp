@@ -91,6 +91,42 @@ namespace {
 constexpr std::size_t kBlock = 512;
 // Candidates whose distances are computed in one vectorised pass: one bit each.
 constexpr std::size_t kTile = 64;
+// The pass runs over a whole multiple of this many lanes, masking those past
+// the tile: 16 is the vectorisation factor GCC 12 picks for it under AVX-512
+// (two registers of eight doubles). A tile is a range of about 35 candidates,
+// and its scalar remainder loop of up to 15 had made the build 1.5 times slower.
+constexpr std::size_t kScanLanes = 16;
+static_assert(kTile % kScanLanes == 0);
+
+// m <= kTile consecutive candidates of the cell-ordered arrays.
+struct Tile {
+  const double *x, *y, *z;
+  const std::uint32_t* j;
+  std::size_t m;
+
+  // Bit t set: candidate t is within the range of particle i (at xi, yi, zi)
+  // and is not i. Without Wrap the minimum-image shift is left out, exactly
+  // zero for a row that NeighbourList::wraps() leaves unmarked: for it, a
+  // candidate across a face is farther than the range either way.
+  template <bool Wrap>
+  [[nodiscard]] std::uint64_t kept(double xi, double yi, double zi, std::uint32_t i, double range2,
+                                   const double (&L)[3], const double (&iL)[3]) const {
+    const std::size_t lanes = (m + kScanLanes - 1) / kScanLanes * kScanLanes;
+    std::uint64_t bits = 0;
+#pragma omp simd reduction(| : bits)
+    for (std::size_t t = 0; t < lanes; ++t) {
+      double dx = x[t] - xi, dy = y[t] - yi, dz = z[t] - zi;
+      if constexpr (Wrap) {
+        dx -= L[0] * std::nearbyint(dx * iL[0]);
+        dy -= L[1] * std::nearbyint(dy * iL[1]);
+        dz -= L[2] * std::nearbyint(dz * iL[2]);
+      }
+      const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (j[t] != i) & (t < m);
+      bits |= static_cast<std::uint64_t>(in_range) << t;
+    }
+    return bits;
+  }
+};
 
 // Uninitialised memory for one build, on transparent huge pages where the
 // kernel offers them: the build's scratch is fresh memory every time, and
@@ -145,6 +181,35 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   const double range2 = range() * range();
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
+  const std::uint32_t* order = grid_.cell_order().data();
+
+  // Coordinates and indices in cell order: a cell's candidates are contiguous,
+  // so their distances are computed with unit-stride SIMD loads instead of
+  // gathers. kScanLanes entries past n let a range's last pass read whole
+  // vectors. The same pass finds the coordinates' extent, for the marks below.
+  const Scratch<double> sx = scratch<double>(n + kScanLanes), sy = scratch<double>(n + kScanLanes),
+                        sz = scratch<double>(n + kScanLanes);
+  const Scratch<std::uint32_t> sj = scratch<std::uint32_t>(n + kScanLanes);
+  double *px = sx.get(), *py = sy.get(), *pz = sz.get();
+  std::uint32_t* pj = sj.get();
+  const double inf = std::numeric_limits<double>::infinity();
+  double x_min = inf, y_min = inf, z_min = inf, x_max = -inf, y_max = -inf, z_max = -inf;
+#pragma omp parallel for schedule(static) reduction(min : x_min, y_min, z_min) reduction(max : x_max, y_max, z_max)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = order[k];
+    px[k] = x[i];
+    py[k] = y[i];
+    pz[k] = z[i];
+    pj[k] = i;
+    x_min = std::min(x_min, x[i]), x_max = std::max(x_max, x[i]);
+    y_min = std::min(y_min, y[i]), y_max = std::max(y_max, y[i]);
+    z_min = std::min(z_min, z[i]), z_max = std::max(z_max, z[i]);
+  }
+  std::fill_n(px + n, kScanLanes, 0.0);
+  std::fill_n(py + n, kScanLanes, 0.0);
+  std::fill_n(pz + n, kScanLanes, 0.0);
+  std::fill_n(pj + n, kScanLanes, 0u);
+
   // Row i may need a periodic image before the next build only if i is within
   // the list range of a periodic face, where a neighbour may sit across it.
   // Otherwise each pair's raw |d| is below the range now and, positions being
@@ -153,7 +218,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // Every row is marked along an axis shorter than that, or where a position
   // lies outside the box (a resumed build from another box). `slack` covers
   // round-off, in the range and in the coordinates.
-  const double inf = std::numeric_limits<double>::infinity();
+  const double c_min[3] = {x_min, y_min, z_min}, c_max[3] = {x_max, y_max, z_max};
   double face_lo[3], face_hi[3];
   for (int a = 0; a < 3; ++a) {
     if (!box.periodic(a)) {
@@ -162,29 +227,10 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
     }
     const double lo = box.lo()[a], hi = box.hi()[a];
     const double slack = 1e-9 * range() + 1e-12 * (std::abs(lo) + std::abs(hi));
-    const double* c = a == 0 ? x : a == 1 ? y : z;
-    double c_min = inf, c_max = -inf;
-#pragma omp parallel for simd schedule(static) reduction(min : c_min) reduction(max : c_max)
-    for (std::size_t i = 0; i < n; ++i) {
-      c_min = std::min(c_min, c[i]);
-      c_max = std::max(c_max, c[i]);
-    }
-    const bool every_row = 0.5 * L[a] < range() + settings_.skin + slack || c_min < lo - 0.5 * slack ||
-                           c_max > hi + 0.5 * slack;
+    const bool every_row = 0.5 * L[a] < range() + settings_.skin + slack || c_min[a] < lo - 0.5 * slack ||
+                           c_max[a] > hi + 0.5 * slack;
     face_lo[a] = every_row ? inf : lo + range() + slack;
     face_hi[a] = every_row ? -inf : hi - range() - slack;
-  }
-  const std::uint32_t* order = grid_.cell_order().data();
-
-  // Coordinates in cell order: a cell's candidates are contiguous, so their
-  // distances are computed with unit-stride SIMD loads instead of gathers.
-  const Scratch<double> sx = scratch<double>(n), sy = scratch<double>(n), sz = scratch<double>(n);
-  double *px = sx.get(), *py = sy.get(), *pz = sz.get();
-#pragma omp parallel for schedule(static)
-  for (std::size_t k = 0; k < n; ++k) {
-    px[k] = x[order[k]];
-    py[k] = y[order[k]];
-    pz[k] = z[order[k]];
   }
 
   // One scan. Each row lists i's candidates in stencil order, ascending index
@@ -234,32 +280,23 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
           ranges_cell = c;
         }
         const double xi = x[i], yi = y[i], zi = z[i];
+        const bool wrap = (xi < face_lo[0]) | (xi > face_hi[0]) | (yi < face_lo[1]) | (yi > face_hi[1]) |
+                          (zi < face_lo[2]) | (zi > face_hi[2]);
         std::uint32_t* out = rows.reserve_tail(candidates);
         std::size_t count = 0;
         for (int r = 0; r < nranges; ++r) {
           for (std::size_t k0 = ranges[2 * r]; k0 < ranges[2 * r + 1]; k0 += kTile) {
             const std::size_t m = std::min(kTile, ranges[2 * r + 1] - k0);
-            const double *cx = px + k0, *cy = py + k0, *cz = pz + k0;
-            const std::uint32_t* cj = order + k0;
-            // Bit t says candidate t is kept: computed in SIMD, then only the
-            // kept ones (about one in seven) are visited.
-            std::uint64_t kept = 0;
-#pragma omp simd reduction(| : kept)
-            for (std::size_t t = 0; t < m; ++t) {
-              double dx = cx[t] - xi, dy = cy[t] - yi, dz = cz[t] - zi;
-              dx -= L[0] * std::nearbyint(dx * iL[0]);
-              dy -= L[1] * std::nearbyint(dy * iL[1]);
-              dz -= L[2] * std::nearbyint(dz * iL[2]);
-              const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (cj[t] != i);
-              kept |= static_cast<std::uint64_t>(in_range) << t;
-            }
-            for (; kept != 0; kept &= kept - 1) out[count++] = cj[std::countr_zero(kept)];
+            const Tile tile{px + k0, py + k0, pz + k0, pj + k0, m};
+            // Only the kept candidates (about one in seven) are visited.
+            std::uint64_t kept = wrap ? tile.kept<true>(xi, yi, zi, static_cast<std::uint32_t>(i), range2, L, iL)
+                                      : tile.kept<false>(xi, yi, zi, static_cast<std::uint32_t>(i), range2, L, iL);
+            for (; kept != 0; kept &= kept - 1) out[count++] = tile.j[std::countr_zero(kept)];
           }
         }
         rows.advance(count);
         offsets_[i + 1] = count;
-        wraps_[i] = static_cast<std::uint8_t>((xi < face_lo[0]) | (xi > face_hi[0]) | (yi < face_lo[1]) |
-                                              (yi > face_hi[1]) | (zi < face_lo[2]) | (zi > face_hi[2]));
+        wraps_[i] = static_cast<std::uint8_t>(wrap);
       }
       block_base[b + 1] = rows.size() - block_start[b];
     }
