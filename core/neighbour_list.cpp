@@ -128,10 +128,13 @@ struct Tile {
   }
 };
 
-// Uninitialised memory for one build, on transparent huge pages where the
-// kernel offers them: the build's scratch is fresh memory every time, and
-// faulting in a fresh 4 KiB page took 59 us on the benchmark VM, a 2 MiB page
-// 50 times less per byte (docs/performance.md).
+// Uninitialised memory for one build. From a huge page up it is allocated
+// on transparent huge pages where the kernel offers them: the build's scratch
+// is fresh memory every time, and faulting in a fresh 4 KiB page took 59 us on
+// the benchmark VM, a 2 MiB page 50 times less per byte (docs/performance.md).
+// Below that, plain heap memory, which malloc hands back from build to build:
+// rounded up to a huge page, each of a small scene's six buffers faulted in
+// and zeroed 2 MiB at every build.
 struct FreeDeleter {
   void operator()(void* p) const { std::free(p); }
 };
@@ -141,10 +144,12 @@ using Scratch = std::unique_ptr<T[], FreeDeleter>;
 template <class T>
 Scratch<T> scratch(std::size_t n) {
   constexpr std::size_t kHugePage = std::size_t{2} << 20;
-  const std::size_t bytes = (std::max<std::size_t>(n * sizeof(T), 1) + kHugePage - 1) / kHugePage * kHugePage;
-  void* p = std::aligned_alloc(kHugePage, bytes);
+  const std::size_t used = std::max<std::size_t>(n * sizeof(T), 1);
+  const std::size_t align = used < kHugePage ? kColumnAlignment : kHugePage;
+  const std::size_t bytes = (used + align - 1) / align * align;
+  void* p = std::aligned_alloc(align, bytes);
   if (p == nullptr) throw std::bad_alloc();
-  advise_huge_pages(p, bytes);  // a hint: without huge pages the build is only slower
+  if (align == kHugePage) advise_huge_pages(p, bytes);  // a hint: without huge pages the build is only slower
   return Scratch<T>(static_cast<T*>(p));
 }
 
