@@ -1,6 +1,8 @@
 #pragma once
 // Sums over particles whose result does not depend on the thread count:
-// fixed blocks summed in parallel, then the block sums in order.
+// fixed blocks summed in parallel, then the block sums in order. A single
+// block (n up to kSumBlock) is summed without a parallel region, whose fork
+// and join would cost more than the sum (core/streaming_pass.hpp).
 
 #include <cstddef>
 #include <vector>
@@ -13,7 +15,7 @@ template <class Term>
 double block_sum(std::size_t n, Term&& term) {
   const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
   std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if(blocks > 1)
   for (std::size_t b = 0; b < blocks; ++b) {
     double s = 0.0;
     const std::size_t end = b * kSumBlock + kSumBlock < n ? b * kSumBlock + kSumBlock : n;

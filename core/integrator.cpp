@@ -5,6 +5,8 @@
 #include <iterator>
 #include <limits>
 
+#include "streaming_pass.hpp"
+
 namespace molten {
 
 const char* to_string(Scheme s) {
@@ -24,7 +26,7 @@ double kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyFo
   const double gx = dt_kick * body.gravity[0], gy = dt_kick * body.gravity[1], gz = dt_kick * body.gravity[2];
   const double keep = 1.0 - dt_kick * body.drag;
   double v2_max = 0.0;
-#pragma omp parallel for simd schedule(static) reduction(max : v2_max)
+#pragma omp parallel for simd schedule(static) reduction(max : v2_max) if(parallel : streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double a = dt_kick / m[i];
     vx[i] = keep * vx[i] + a * fx[i] + gx;
@@ -52,7 +54,7 @@ void heat_euler(ParticleStore& s, double dt) {
   const std::size_t n = s.size();
   double* psi = s.psi.data();
   const double* rate = s.heat_rate.data();
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) psi[i] += dt * rate[i];
 }
 
@@ -66,7 +68,7 @@ std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
                *vz = s.vz.data(), *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *psi = s.psi.data(),
                *rate = s.heat_rate.data();
   double probe = 0.0;
-#pragma omp parallel for simd schedule(static) reduction(+ : probe)
+#pragma omp parallel for simd schedule(static) reduction(+ : probe) if(parallel : streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     probe += 0.0 * (x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + fx[i] + fy[i] + fz[i] + psi[i] + rate[i]);
   }

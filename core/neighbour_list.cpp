@@ -14,6 +14,7 @@
 #include <string>
 
 #include "aligned_buffer.hpp"
+#include "streaming_pass.hpp"
 
 namespace molten {
 
@@ -32,7 +33,7 @@ bool NeighbourList::needs_rebuild(const ParticleStore& store) const {
   // The raw displacement, no minimum image: positions are wrapped only at a
   // build, and a jump by a box length must rebuild too, since the rows that
   // wraps() leaves unmarked take x_j - x_i without an image.
-#pragma omp parallel for schedule(static) reduction(| : moved)
+#pragma omp parallel for schedule(static) reduction(| : moved) if(streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = x[i] - x0_[i], dy = y[i] - y0_[i], dz = z[i] - z0_[i];
     // A NaN displacement compares false and so is left to the integrator's check.

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "kernels/reference/pair_kernel.hpp"
+#include "streaming_pass.hpp"
 
 namespace molten {
 
@@ -177,7 +178,7 @@ void Simulation::check_validity(long step) const {
   const double* psi = store_.psi.data();
   const std::int32_t* material = store_.material.data();
   const double* limit = validity_limits_.data();
-#pragma omp parallel for schedule(static) reduction(min : first)
+#pragma omp parallel for schedule(static) reduction(min : first) if(streams_in_parallel(store_.size()))
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (psi[i] >= limit[material[i]] && i < first) first = i;
   }

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/streaming_pass.hpp"
 #include "kernels/parallel/kernel_table.hpp"
 
 namespace molten {
@@ -64,11 +65,11 @@ void update_temperatures(const PairModel& model, ParticleStore& store) {
   double* theta = store.theta.data();
   if (store.has_specific_heat()) {
     const double* sigma = store.specific_heat.data();
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
     for (std::size_t i = 0; i < n; ++i) theta[i] = pair::temperature(psi[i], sigma[i], mass[i]);
   } else {
     const double sigma = model.material.specific_heat;
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
     for (std::size_t i = 0; i < n; ++i) theta[i] = pair::temperature(psi[i], sigma, mass[i]);
   }
 }

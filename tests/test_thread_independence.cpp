@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "core/simulation.hpp"
+#include "core/streaming_pass.hpp"
 #include "systems.hpp"
 
 namespace molten {
@@ -21,24 +22,25 @@ struct Outcome {
   Energies energies;
 };
 
-Outcome run_with_threads(int threads, const PairModel& model) {
+// A hot periodic FCC block of 4 cells^3 particles, `steps` steps.
+Outcome run_with_threads(int threads, const PairModel& model, int cells, int steps) {
   omp_set_num_threads(threads);
-  const testing::System s = testing::fcc_system(8, true, 1.5, 0.05, 21, 0.3);
+  const testing::System s = testing::fcc_system(cells, true, 1.5, 0.05, 21, 0.3);
   IntegratorSettings integrator;
   integrator.dt = 0.005;
   integrator.heat_substeps = 2;
   Simulation sim(s.store, s.box, model, integrator, {0.2, 3});
-  sim.run(60);
+  sim.run(steps);
   Outcome out{sim.store(), sim.energies()};
   omp_set_num_threads(omp_get_num_procs());
   return out;
 }
 
-void expect_thread_count_independent(const PairModel& model) {
-  const Outcome one = run_with_threads(1, model);
+void expect_thread_count_independent(const PairModel& model, int cells = 8, int steps = 60) {
+  const Outcome one = run_with_threads(1, model, cells, steps);
   for (int threads : {2, 3, 4}) {
     SCOPED_TRACE(threads);
-    const Outcome other = run_with_threads(threads, model);
+    const Outcome other = run_with_threads(threads, model, cells, steps);
     EXPECT_TRUE(std::memcmp(one.store.id.data(), other.store.id.data(), one.store.size() * sizeof(ParticleId)) == 0);
     EXPECT_TRUE(same_bits(one.store.x, other.store.x));
     EXPECT_TRUE(same_bits(one.store.y, other.store.y));
@@ -59,6 +61,14 @@ TEST(ThreadIndependence, SymmetricScalingBitwise) {
   PairModel model;
   model.heat_scaling = HeatScaling::symmetric;
   expect_thread_count_independent(model);
+}
+
+// The 2,048 particles above run the streaming passes on one thread
+// (core/streaming_pass.hpp); 16,384 run them on the team too.
+TEST(ThreadIndependence, StreamingPassesInParallelBitwise) {
+  ASSERT_TRUE(streams_in_parallel(4 * 16 * 16 * 16));
+  ASSERT_FALSE(streams_in_parallel(4 * 8 * 8 * 8));
+  expect_thread_count_independent(PairModel{}, 16, 12);
 }
 
 }  // namespace

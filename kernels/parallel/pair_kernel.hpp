@@ -15,6 +15,10 @@
 //   - energy summed per fixed block of particles, then blocks in order, so the
 //     total is the same for any thread count.
 
+#include <algorithm>
+#include <bit>
+#include <cstddef>
+
 #include "core/box.hpp"
 #include "core/neighbour_list.hpp"
 #include "core/particle_store.hpp"
@@ -35,8 +39,16 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
 // n_i = |N_i| for every particle: the pass the symmetric heat norm needs first.
 void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
 
-// Particles per energy block: fixed, so the summation tree does not depend on threads.
-inline constexpr std::size_t kEnergyBlock = 1024;
+// Rows per block, the unit of the kernels' dynamic schedule and of their
+// energy sum: a function of n alone, so that the summation tree does not
+// depend on the thread count. 1024 rows, or fewer where n holds fewer than 16
+// blocks of 1024, so that a small scene still has blocks enough to balance:
+// three blocks ran a 2,916-particle kernel on 2 threads at 1.45 times 1 thread
+// (docs/performance.md). Smaller blocks everywhere made the 32,000-particle
+// step 4 % slower.
+inline std::size_t energy_block(std::size_t n) {
+  return std::clamp<std::size_t>(std::bit_ceil(n / 16 + 1), 64, 1024);
+}
 
 // SIMD lanes of the pair loop (omp simd simdlen). Left to itself GCC 12 takes
 // 16, as many 32-bit indices as fill a 512-bit register: a row of ~42 pairs

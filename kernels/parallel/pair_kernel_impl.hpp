@@ -76,14 +76,15 @@ KernelResult pair_kernel_omp_simd(const pair::Constants& c, const pair::MixingTa
   const double heat_factor = F.conduction == Conduction::uniform ? c.heat_factor : c.geometric_factor;
   const pair::PairCoefficients uniform_pc{c.two_h_e_o, c.inv_2h, c.geometry};
 
-  const std::size_t blocks = (n + kEnergyBlock - 1) / kEnergyBlock;
+  const std::size_t rows_per_block = energy_block(n);
+  const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
 
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t b = 0; b < blocks; ++b) {
     double energy_b = 0.0;
-    const std::size_t end = std::min(n, (b + 1) * kEnergyBlock);
-    for (std::size_t i = b * kEnergyBlock; i < end; ++i) {
+    const std::size_t end = std::min(n, (b + 1) * rows_per_block);
+    for (std::size_t i = b * rows_per_block; i < end; ++i) {
       const double xi = x[i], yi = y[i], zi = z[i];
       const double psi_i = reads_psi ? psi[i] : 0.0;
       const double theta_i = F.heat ? theta[i] : 0.0;

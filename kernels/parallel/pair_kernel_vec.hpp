@@ -13,13 +13,14 @@
 //
 // Results stay independent of the thread count: each row's sums run in a
 // fixed order (lane sums, then horizontal_sum()), written by the one
-// thread that owns the row, and energies are summed per kEnergyBlock.
+// thread that owns the row, and energies are summed per energy_block().
 
 #include <algorithm>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
 
+#include "core/streaming_pass.hpp"
 #include "kernels/parallel/pair_kernel.hpp"
 #include "kernels/simd/vec.hpp"
 
@@ -40,7 +41,7 @@ inline void pack_pair_records(ParticleStore& s) {
   s.pair_records.resize(4 * n);
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *psi = s.psi.data();
   double* rec = s.pair_records.data();
-#pragma omp parallel for simd schedule(static)
+#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     rec[4 * i] = x[i];
     rec[4 * i + 1] = y[i];
@@ -75,14 +76,15 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   // The same blocks as the omp simd kernel, written out. The lambdas in the
   // row are always_inline: the rows in a plain lambda ran 1.3-1.5 times
   // slower under GCC 12 (docs/performance.md).
-  const std::size_t blocks = (n + kEnergyBlock - 1) / kEnergyBlock;
+  const std::size_t rows_per_block = energy_block(n);
+  const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
 
 #pragma omp parallel for schedule(dynamic, 1)
   for (std::size_t b = 0; b < blocks; ++b) {
     double energy_b = 0.0;
-    const std::size_t end = std::min(n, (b + 1) * kEnergyBlock);
-    for (std::size_t i = b * kEnergyBlock; i < end; ++i) {
+    const std::size_t end = std::min(n, (b + 1) * rows_per_block);
+    for (std::size_t i = b * rows_per_block; i < end; ++i) {
       const Vec xi = rec[4 * i], yi = rec[4 * i + 1], zi = rec[4 * i + 2], psi_i = rec[4 * i + 3];
       const Vec theta_i = F.heat ? theta[i] : 0.0;
       const Vec vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
