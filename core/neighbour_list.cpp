@@ -106,9 +106,10 @@ struct Tile {
   std::size_t m;
 
   // Bit t set: candidate t is within the range of particle i (at xi, yi, zi)
-  // and is not i. Without Wrap the minimum-image shift is left out, exactly
-  // zero for a row that NeighbourList::wraps() leaves unmarked: for it, a
-  // candidate across a face is farther than the range either way.
+  // and is not i. Without Wrap the minimum-image shift is left out, for the
+  // rows NeighbourList::wraps() leaves unmarked: the shift is exactly zero
+  // for every candidate such a row could keep, and a candidate across a face
+  // (a stencil that wraps) is farther than the range with or without it.
   template <bool Wrap>
   [[nodiscard]] std::uint64_t kept(double xi, double yi, double zi, std::uint32_t i, double range2,
                                    const double (&L)[3], const double (&iL)[3]) const {
@@ -133,7 +134,8 @@ struct Tile {
 // on transparent huge pages where the kernel offers them: the build's scratch
 // is fresh memory every time, and faulting in a fresh 4 KiB page took 59 us on
 // the benchmark VM, a 2 MiB page 50 times less per byte (docs/performance.md).
-// Below that, plain heap memory, which malloc hands back from build to build:
+// Below that, plain heap memory, which malloc hands back from build to build
+// (glibc raises its mmap threshold past such a buffer once one is freed):
 // rounded up to a huge page, each of a small scene's six buffers faulted in
 // and zeroed 2 MiB at every build.
 struct FreeDeleter {

@@ -1,8 +1,10 @@
 #pragma once
 // Whether a streaming pass over n particles runs on the OpenMP team: the
 // per-step passes of a few flops per particle (the kicks and drift, the heat
-// update, the checks, the packing of the kernel's records), which appear as
-// `#pragma omp parallel for ... if(parallel : streams_in_parallel(n))`.
+// update, the checks, the packing of the kernel's records), which carry
+// `if(parallel : streams_in_parallel(n))` (a plain `if` on `parallel for
+// simd` would switch off the simd construct too; the loops without simd
+// carry a plain `if(streams_in_parallel(n))`).
 //
 // Why: an OpenMP region's fork and join cost more than such a pass over a
 // few thousand particles takes on one thread. On the 2-core benchmark VM a

@@ -42,12 +42,13 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
 // Rows per block, the unit of the kernels' dynamic schedule and of their
 // energy sum: a function of n alone, so that the summation tree does not
 // depend on the thread count. 1024 rows, or fewer where n holds fewer than 16
-// blocks of 1024, so that a small scene still has blocks enough to balance:
+// blocks of 1024, to keep 9 to 16 blocks (at least 64 rows each), so that a
+// small scene still has blocks enough to balance:
 // three blocks ran a 2,916-particle kernel on 2 threads at 1.45 times 1 thread
 // (docs/performance.md). Smaller blocks everywhere made the 32,000-particle
 // step 4 % slower.
 inline std::size_t energy_block(std::size_t n) {
-  return std::clamp<std::size_t>(std::bit_ceil(n / 16 + 1), 64, 1024);
+  return std::clamp<std::size_t>(std::bit_ceil((n + 15) / 16), 64, 1024);
 }
 
 // SIMD lanes of the pair loop (omp simd simdlen). Left to itself GCC 12 takes
