@@ -63,8 +63,9 @@ std::vector<double> apply_heat_sources(ParticleStore& s, const std::vector<Colli
     const double reach = particle_radius + obj.heat->contact_distance;
     const double temperature = obj.heat->temperature.at(t);
     const double g = obj.heat->conductance;
+    const Vec3 centre = obj.path.position(t);
     power.push_back(block_sum(n, [&](std::size_t i) {
-      if (!(obj.surface(s.position(i), t).distance < reach)) return 0.0;
+      if (!(obj.surface_about(s.position(i), centre).distance < reach)) return 0.0;
       const double d = g * (temperature - theta[i]);
       rate[i] += d;
       return d;

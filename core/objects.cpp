@@ -15,7 +15,10 @@ const char* to_string(ObjectShape s) {
 }
 
 CollisionObject::Surface CollisionObject::surface(const Vec3& x, double t) const {
-  const Vec3 c = path.position(t);
+  return surface_about(x, path.position(t));
+}
+
+CollisionObject::Surface CollisionObject::surface_about(const Vec3& x, const Vec3& c) const {
   switch (shape) {
     case ObjectShape::plane:
       return {(x - c).dot(normal), normal};
@@ -49,10 +52,11 @@ void resolve_contacts(ParticleStore& s, const std::vector<CollisionObject>& obje
   for (const CollisionObject& obj : objects) {
     if (!obj.collides) continue;
     const Vec3 v_obj = obj.path.velocity(t);
+    const Vec3 centre = obj.path.position(t);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 x = s.position(i);
-      const CollisionObject::Surface surf = obj.surface(x, t);
+      const CollisionObject::Surface surf = obj.surface_about(x, centre);
       const double overlap = particle_radius - surf.distance;
       if (!(overlap > 0.0)) continue;
       const Vec3 p = x + overlap * surf.normal;

@@ -42,6 +42,9 @@ struct CollisionObject {
     Vec3 normal;      // outward unit normal at the nearest surface point
   };
   [[nodiscard]] Surface surface(const Vec3& x, double t) const;
+  // The same with the path's position at t already evaluated (path.position(t)),
+  // for the loops over particles: the path (sines, powers) once per object.
+  [[nodiscard]] Surface surface_about(const Vec3& x, const Vec3& centre) const;
 };
 
 // Keeps particles, spheres of radius particle_radius, outside every colliding
