@@ -1,0 +1,115 @@
+#!/usr/bin/env bash
+# A/B timing of two builds of molten_bench, for differences smaller than the
+# machine's drift. The benchmark VMs swing about 1.4x between a fast and a slow
+# state from minute to minute (docs/performance.md), so two records taken
+# minutes apart cannot tell a 5 % change from the weather. ab.sh runs the two
+# binaries in K rounds of A B B A: both see the same states, and a drift that
+# is linear within a round cancels. It then compares each benchmark's A and B
+# runs that sat side by side (perf/ab_summary.py): the median of their time
+# ratios, and an exact sign test over the pairs.
+#
+# usage: perf/ab.sh [--rounds K] [--repetitions R] [--sizes LIST] [--filter REGEX]
+#                   [--threshold PCT] [--quick] [--out DIR] A B
+#   A, B             a molten_bench binary, or a git commit (built once into
+#                    build/ab/<commit>/molten_bench from a worktree, release preset)
+#   --rounds K       rounds of A B B A (default 4: 8 pairs; the sign test needs 6 pairs
+#                    or more to reach p < 0.05)
+#   --repetitions R  repetitions per run, of which the median is used (default 3)
+#   --sizes LIST     FCC cells per side (default 20,40: 32k and 256k particles)
+#   --filter REGEX   benchmarks to run (default: the kernel and the whole step with heat)
+#   --threshold PCT  a slowdown of B beyond PCT with p < 0.05 fails (default 5)
+#   --quick          proves the script runs: 1 round, 32k, 20 steps, min time 0.01 s (CI)
+#   --out DIR        where the runs' JSON and summary.md go (default perf/results/ab-<UTC time>)
+# Exit status: 0 no significant slowdown of B, 1 B significantly slower, 2 usage or input error.
+set -euo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+rounds=4
+repetitions=3
+sizes=20,40
+filter='^(kernel_parallel/force_heat/|step/verlet_heat/)'
+threshold=5
+quick=0
+out=""
+binaries=()
+while (($#)); do
+  case "$1" in
+    --rounds) rounds=${2:?--rounds needs a number}; shift ;;
+    --repetitions) repetitions=${2:?--repetitions needs a number}; shift ;;
+    --sizes) sizes=${2:?--sizes needs a list such as 20,40}; shift ;;
+    --filter) filter=${2:?--filter needs a regular expression}; shift ;;
+    --threshold) threshold=${2:?--threshold needs a percentage}; shift ;;
+    --quick) quick=1 ;;
+    --out) out=${2:?--out needs a directory}; shift ;;
+    -h|--help) sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -*) echo "ab.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
+    *) binaries+=("$1") ;;
+  esac
+  shift
+done
+((${#binaries[@]} == 2)) || { echo "ab.sh: give two builds, A and B (try --help)" >&2; exit 2; }
+[[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "ab.sh: --rounds must be a positive integer" >&2; exit 2; }
+[[ "$repetitions" =~ ^[1-9][0-9]*$ ]] || { echo "ab.sh: --repetitions must be a positive integer" >&2; exit 2; }
+[[ "$threshold" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "ab.sh: --threshold must be a percentage" >&2; exit 2; }
+if ! command -v python3 >/dev/null; then
+  ((EUID == 0)) || { echo "ab.sh: python3 is missing: run as root to install it, or install it" >&2; exit 2; }
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3 >/dev/null
+fi
+
+# Prints the path of build $1's molten_bench: the file itself, or a commit's,
+# built from a throwaway worktree the first time it is asked for.
+resolve() {
+  if [[ -f "$1" ]]; then
+    [[ -x "$1" ]] || { echo "ab.sh: '$1' is not executable" >&2; exit 2; }
+    echo "$1"
+    return
+  fi
+  local sha
+  sha=$(git -C "$root" rev-parse --verify --quiet "$1^{commit}") ||
+    { echo "ab.sh: '$1' is neither a molten_bench binary nor a commit" >&2; exit 2; }
+  local dir="$root/build/ab/${sha:0:12}"
+  if [[ ! -x "$dir/molten_bench" ]]; then
+    echo "== building molten_bench at ${sha:0:12} in $dir (a few minutes)" >&2
+    rm -rf "$dir"
+    git -C "$root" worktree add --detach --quiet "$dir/src" "$sha" >&2
+    cmake -S "$dir/src" --preset release -B "$dir/build" >/dev/null
+    cmake --build "$dir/build" --target molten_bench >&2
+    cp "$dir/build/perf/molten_bench" "$dir/molten_bench"
+    git -C "$root" worktree remove --force "$dir/src"
+    rm -rf "$dir/build"
+  fi
+  echo "$dir/molten_bench"
+}
+
+cd "$root"
+[[ -n "$out" ]] || out="perf/results/ab-$(date -u +%Y%m%dT%H%M%SZ)"
+mkdir -p "$out"
+# Copies, so that a rebuild while the rounds run changes neither side.
+cp "$(resolve "${binaries[0]}")" "$out/A.molten_bench"
+cp "$(resolve "${binaries[1]}")" "$out/B.molten_bench"
+
+if ((quick)); then
+  rounds=1
+  args=(--molten_sizes=20 --molten_steps=20 --benchmark_min_time=0.01 --benchmark_repetitions=1)
+else
+  args=(--molten_sizes="$sizes" --benchmark_repetitions="$repetitions")
+fi
+args+=(--benchmark_filter="$filter" --benchmark_report_aggregates_only=true --benchmark_out_format=json)
+
+echo "== ab.sh: A = ${binaries[0]}, B = ${binaries[1]}; $rounds rounds of A B B A; $out"
+for ((r = 1; r <= rounds; ++r)); do
+  for slot in A1 B1 B2 A2; do
+    start=$(date +%s)
+    log="$out/round$r-$slot.log"
+    "$out/${slot:0:1}.molten_bench" "${args[@]}" --benchmark_out="$out/round$r-$slot.json" >"$log" 2>&1 ||
+      { tail -n 20 "$log" >&2; echo "ab.sh: ${slot:0:1}'s molten_bench failed in round $r ($log)" >&2; exit 2; }
+    echo "   round $r/$rounds, $slot: $(($(date +%s) - start)) s"
+  done
+done
+
+status=0
+python3 perf/ab_summary.py --threshold "$threshold" --a "${binaries[0]}" --b "${binaries[1]}" "$out" |
+  tee "$out/summary.md" || status=${PIPESTATUS[0]}
+echo "== wrote $out/summary.md"
+exit "$status"
