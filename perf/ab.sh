@@ -60,7 +60,8 @@ fi
 # Prints the path of build $1's molten_bench: the file itself, or a commit's,
 # built from a throwaway worktree the first time it is asked for.
 resolve() {
-  if [[ -f "$1" ]]; then
+  if [[ -f "$1" || "$1" == */* ]]; then
+    [[ -f "$1" ]] || { echo "ab.sh: no file '$1'" >&2; exit 2; }
     [[ -x "$1" ]] || { echo "ab.sh: '$1' is not executable" >&2; exit 2; }
     echo "$1"
     return
@@ -72,6 +73,7 @@ resolve() {
   if [[ ! -x "$dir/molten_bench" ]]; then
     echo "== building molten_bench at ${sha:0:12} in $dir (a few minutes)" >&2
     rm -rf "$dir"
+    git -C "$root" worktree prune
     git -C "$root" worktree add --detach --quiet "$dir/src" "$sha" >&2
     cmake -S "$dir/src" --preset release -B "$dir/build" >/dev/null
     cmake --build "$dir/build" --target molten_bench >&2
@@ -82,12 +84,22 @@ resolve() {
   echo "$dir/molten_bench"
 }
 
-cd "$root"
-[[ -n "$out" ]] || out="perf/results/ab-$(date -u +%Y%m%dT%H%M%SZ)"
+# Both sides before anything runs (a path is taken from the caller's folder).
+a_bench=$(resolve "${binaries[0]}") || exit 2
+b_bench=$(resolve "${binaries[1]}") || exit 2
+a_bench=$(realpath "$a_bench")
+b_bench=$(realpath "$b_bench")
+[[ -n "$out" ]] || out="$root/perf/results/ab-$(date -u +%Y%m%dT%H%M%SZ)"
+out=$(realpath -m "$out")
+if compgen -G "$out/round*.json" >/dev/null; then
+  echo "ab.sh: $out already holds rounds of another run: give a new --out" >&2
+  exit 2
+fi
 mkdir -p "$out"
 # Copies, so that a rebuild while the rounds run changes neither side.
-cp "$(resolve "${binaries[0]}")" "$out/A.molten_bench"
-cp "$(resolve "${binaries[1]}")" "$out/B.molten_bench"
+cp "$a_bench" "$out/A.molten_bench"
+cp "$b_bench" "$out/B.molten_bench"
+cd "$root"
 
 if ((quick)); then
   rounds=1
@@ -98,13 +110,18 @@ fi
 args+=(--benchmark_filter="$filter" --benchmark_report_aggregates_only=true --benchmark_out_format=json)
 
 echo "== ab.sh: A = ${binaries[0]}, B = ${binaries[1]}; $rounds rounds of A B B A; $out"
+began=$(date +%s)
+done_runs=0
 for ((r = 1; r <= rounds; ++r)); do
   for slot in A1 B1 B2 A2; do
     start=$(date +%s)
     log="$out/round$r-$slot.log"
     "$out/${slot:0:1}.molten_bench" "${args[@]}" --benchmark_out="$out/round$r-$slot.json" >"$log" 2>&1 ||
       { tail -n 20 "$log" >&2; echo "ab.sh: ${slot:0:1}'s molten_bench failed in round $r ($log)" >&2; exit 2; }
-    echo "   round $r/$rounds, $slot: $(($(date +%s) - start)) s"
+    done_runs=$((done_runs + 1))
+    now=$(date +%s)
+    left=$(((now - began) * (4 * rounds - done_runs) / done_runs))
+    echo "   round $r/$rounds, $slot: $((now - start)) s; about $(((left + 30) / 60)) min left"
   done
 done
 
