@@ -60,8 +60,7 @@ fi
 # Prints the path of build $1's molten_bench: the file itself, or a commit's,
 # built from a throwaway worktree the first time it is asked for.
 resolve() {
-  if [[ -f "$1" || "$1" == */* ]]; then
-    [[ -f "$1" ]] || { echo "ab.sh: no file '$1'" >&2; exit 2; }
+  if [[ -f "$1" ]]; then
     [[ -x "$1" ]] || { echo "ab.sh: '$1' is not executable" >&2; exit 2; }
     echo "$1"
     return
