@@ -6,7 +6,8 @@
 # binaries in K rounds of A B B A: both see the same states, and a drift that
 # is linear within a round cancels. It then compares each benchmark's A and B
 # runs that sat side by side (perf/ab_summary.py): the median of their time
-# ratios, and an exact sign test over the pairs.
+# ratios, and an exact sign test over the pairs; and how much of the CPUs other
+# processes took during the rounds (beyond 5 %, the timings are suspect).
 #
 # usage: perf/ab.sh [--rounds K] [--repetitions R] [--sizes LIST] [--filter REGEX]
 #                   [--threshold PCT] [--quick] [--out DIR] A B
@@ -18,12 +19,14 @@
 #   --sizes LIST     FCC cells per side (default 20,40: 32k and 256k particles)
 #   --filter REGEX   benchmarks to run (default: the kernel and the whole step with heat)
 #   --threshold PCT  a slowdown of B beyond PCT with p < 0.05 fails (default 5)
-#   --quick          proves the script runs: 1 round, 32k, 20 steps, min time 0.01 s (CI)
+#   --quick          proves the script runs: 1 round, 32k, 20 steps, min time 0.01 s (CI);
+#                    it sets the rounds, repetitions and sizes, so it refuses those options
 #   --out DIR        where the runs' JSON and summary.md go (default perf/results/ab-<UTC time>)
 # Exit status: 0 no significant slowdown of B, 1 B significantly slower, 2 usage or input error.
 set -euo pipefail
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$root/perf/cpu_accounting.sh"
 rounds=4
 repetitions=3
 sizes=20,40
@@ -32,30 +35,31 @@ threshold=5
 quick=0
 out=""
 binaries=()
+given=()  # the options --quick would override
 while (($#)); do
   case "$1" in
-    --rounds) rounds=${2:?--rounds needs a number}; shift ;;
-    --repetitions) repetitions=${2:?--repetitions needs a number}; shift ;;
-    --sizes) sizes=${2:?--sizes needs a list such as 20,40}; shift ;;
+    --rounds) rounds=${2:?--rounds needs a number}; given+=("$1"); shift ;;
+    --repetitions) repetitions=${2:?--repetitions needs a number}; given+=("$1"); shift ;;
+    --sizes) sizes=${2:?--sizes needs a list such as 20,40}; given+=("$1"); shift ;;
     --filter) filter=${2:?--filter needs a regular expression}; shift ;;
     --threshold) threshold=${2:?--threshold needs a percentage}; shift ;;
     --quick) quick=1 ;;
     --out) out=${2:?--out needs a directory}; shift ;;
-    -h|--help) sed -n '2,23p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "ab.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
     *) binaries+=("$1") ;;
   esac
   shift
 done
+if ((quick && ${#given[@]})); then
+  echo "ab.sh: --quick sets its own rounds, repetitions and sizes, so it cannot take ${given[*]}" >&2
+  exit 2
+fi
 ((${#binaries[@]} == 2)) || { echo "ab.sh: give two builds, A and B (try --help)" >&2; exit 2; }
 [[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "ab.sh: --rounds must be a positive integer" >&2; exit 2; }
 [[ "$repetitions" =~ ^[1-9][0-9]*$ ]] || { echo "ab.sh: --repetitions must be a positive integer" >&2; exit 2; }
 [[ "$threshold" =~ ^[0-9]+(\.[0-9]+)?$ ]] || { echo "ab.sh: --threshold must be a percentage" >&2; exit 2; }
-if ! command -v python3 >/dev/null; then
-  ((EUID == 0)) || { echo "ab.sh: python3 is missing: run as root to install it, or install it" >&2; exit 2; }
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3 >/dev/null
-fi
+need_python3 ab.sh
 
 # Prints the path of build $1's molten_bench: the file itself, or a commit's,
 # built from a throwaway worktree the first time it is asked for.
@@ -111,6 +115,7 @@ args+=(--benchmark_filter="$filter" --benchmark_report_aggregates_only=true --be
 echo "== ab.sh: A = ${binaries[0]}, B = ${binaries[1]}; $rounds rounds of A B B A; $out"
 began=$(date +%s)
 done_runs=0
+others_start
 for ((r = 1; r <= rounds; ++r)); do
   for slot in A1 B1 B2 A2; do
     start=$(date +%s)
@@ -123,9 +128,16 @@ for ((r = 1; r <= rounds; ++r)); do
     echo "   round $r/$rounds, $slot: $((now - start)) s; about $(((left + 30) / 60)) min left"
   done
 done
+others_stop
 
 status=0
 python3 perf/ab_summary.py --threshold "$threshold" --a "${binaries[0]}" --b "${binaries[1]}" "$out" |
   tee "$out/summary.md" || status=${PIPESTATUS[0]}
+printf '\nOther processes took %s%% of the %d CPUs during the rounds (%s CPU-s in %s s).\n' \
+  "$others_percent" "$(nproc)" "$others_cpu" "$others_wall" | tee -a "$out/summary.md"
+if others_too_busy; then
+  echo "ab.sh: warning: other processes took more than 5 % of the CPUs: the timings are suspect, rerun when the machine is quieter" |
+    tee -a "$out/summary.md" >&2
+fi
 echo "== wrote $out/summary.md"
 exit "$status"

@@ -43,11 +43,8 @@ while (($#)); do
 done
 [[ "$repetitions" =~ ^[1-9][0-9]*$ ]] || { echo "record.sh: --repetitions must be a positive integer" >&2; exit 2; }
 
-if ! command -v python3 >/dev/null; then
-  ((EUID == 0)) || { echo "record.sh: python3 is missing: run as root to install it, or install it" >&2; exit 2; }
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq python3 >/dev/null
-fi
+source "$root/perf/cpu_accounting.sh"
+need_python3 record.sh
 
 cd "$root"
 if ((build)); then
@@ -102,26 +99,17 @@ args+=(--benchmark_repetitions="$repetitions" --benchmark_display_aggregates_onl
        --benchmark_enable_random_interleaving=true
        --benchmark_out="$out.partial" --benchmark_out_format=json)
 
-source perf/cpu_accounting.sh
 load_start=$(cut -d' ' -f1-3 /proc/loadavg)
 echo "== record.sh: commit $commit, $compiler_version, $cpu; load average $load_start"
 echo "== $bench ${args[*]} ${extra[*]}"
-children_cpu
-cpu_before=$REPLY
-busy_before=$(busy_ticks)
-start=$(date +%s.%N)
+others_start
 "$bench" "${args[@]}" "${extra[@]}"
-wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{printf "%.0f", b - a}')
-busy_after=$(busy_ticks)
-children_cpu
-own=$(awk -v a="$cpu_before" -v b="$REPLY" 'BEGIN{print b - a}')
-other=$(awk -v b="$((busy_after - busy_before))" -v hz="$(getconf CLK_TCK)" -v own="$own" -v wall="$wall" -v n="$(nproc)" \
-            'BEGIN{o = b / hz - own; if (o < 0) o = 0; printf "%.1f", 100 * o / ((wall > 0 ? wall : 1) * n)}')
+others_stop
 
 mode=full
 ((quick)) && mode=quick
 /usr/bin/env python3 - "$out.partial" "$out" commit="$commit" compiler="$compiler_version" flags="$flags" \
-  cpu="$cpu" mode="$mode" load_average_start="$load_start" other_cpu_percent="$other" wall_s="$wall" <<'EOF'
+  cpu="$cpu" mode="$mode" load_average_start="$load_start" other_cpu_percent="$others_percent" wall_s="$others_wall" <<'EOF'
 import json, sys
 data = json.load(open(sys.argv[1], encoding="utf-8"))
 data["context"].update({"molten_" + k: v for k, v in (a.split("=", 1) for a in sys.argv[3:])})
@@ -129,6 +117,7 @@ with open(sys.argv[2], "w", encoding="utf-8") as f:
     json.dump(data, f, indent=2)
 EOF
 rm -f "$out.partial"
-busy=$(awk -v o="$other" 'BEGIN{if (o > 5) print ": too busy, rerun before trusting these timings"}')
-echo "== $wall s; other processes took $other% of the $(nproc) CPUs meanwhile$busy"
+busy=""
+if others_too_busy; then busy=": too busy, rerun before trusting these timings"; fi
+echo "== $others_wall s; other processes took $others_percent% of the $(nproc) CPUs meanwhile$busy"
 echo "== wrote $out"

@@ -60,18 +60,10 @@ source perf/cpu_accounting.sh
 
 echo "== $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) CPUs; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== $bench ${args[*]} ${extra[*]}"
-start=$(date +%s.%N)
-children_cpu
-cpu_before=$REPLY
-busy_before=$(busy_ticks)
+others_start
 "$bench" "${args[@]}" "${extra[@]}"
-busy_after=$(busy_ticks)
-wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN{print b - a}')
-children_cpu
-own=$(awk -v a="$cpu_before" -v b="$REPLY" 'BEGIN{print b - a}')
-awk -v b="$(( busy_after - busy_before ))" -v hz="$(getconf CLK_TCK)" -v own="$own" -v wall="$wall" -v n="$(nproc)" \
-  'BEGIN{other = b / hz - own; if (other < 0) other = 0;
-         printf "== molten_bench took %.0f s, %.0f CPU-s of its own; other processes used %.0f CPU-s (%.0f%% of the %d CPUs)\n",
-                wall, own, other, (wall > 0 ? 100 * other / (wall * n) : 0), n}'
+others_stop
+echo "== molten_bench took $others_wall s, $others_own CPU-s of its own;" \
+  "other processes used $others_cpu CPU-s ($others_percent% of the $(nproc) CPUs)"
 echo "== load average now: $(cut -d' ' -f1-3 /proc/loadavg); results in $out"
 python3 "$root/perf/summarise_results.py" "$out"
