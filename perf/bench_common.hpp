@@ -21,10 +21,12 @@ struct Options {
   bool per_benchmark_repetitions = true;  // false when --benchmark_repetitions is given
 };
 
-// Registers each file's benchmarks (bench_neighbours.cpp, bench_kernels.cpp, bench_step.cpp).
+// Registers each file's benchmarks (bench_neighbours.cpp, bench_kernels.cpp,
+// bench_step.cpp, bench_machine.cpp).
 void register_neighbour_benchmarks(const Options& options);
 void register_kernel_benchmarks(const Options& options);
 void register_step_benchmarks(const Options& options);
+void register_machine_benchmarks(const Options& options);
 
 // "N:32000/omp:2": the size and thread parts of every benchmark name; the
 // summary script (perf/summarise_results.py) parses them.

@@ -53,7 +53,7 @@ mkdir -p "$results"
 out="$results/$(date -u +%Y%m%dT%H%M%SZ).json"
 args=(--benchmark_out="$out" --benchmark_out_format=json)
 if ((quick)); then
-  args+=(--benchmark_filter='N:32000/' --benchmark_min_time=0.01 --benchmark_repetitions=1 --molten_steps=20)
+  args+=(--benchmark_filter='N:32000/|^machine/' --benchmark_min_time=0.01 --benchmark_repetitions=1 --molten_steps=20)
 fi
 
 source perf/cpu_accounting.sh

@@ -20,6 +20,11 @@ import statistics
 import sys
 
 NAME = re.compile(r"^(?P<bench>[a-z_]+(?:/[a-z_]+)?)/N:(?P<n>\d+)/(?P<threads>omp:\d+|serial)")
+MACHINE = re.compile(r"^machine/(?P<what>fma/lanes:\d+|triad)/omp:(?P<threads>\d+)")
+# Flops the force + heat kernel executes per listed pair on the standard
+# workload (docs/performance.md, "Figures at ec85e7a": 56 counted, about 50
+# executed once the minimum image is skipped for rows that do not wrap).
+KERNEL_FLOPS_PER_PAIR = 50
 UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to milliseconds
 
 
@@ -31,7 +36,11 @@ def load(path, source):
         b["_source"] = source
         if b.get("run_type", "iteration") != "iteration" or b.get("error_occurred"):
             continue
-        m = NAME.match(b.get("run_name", b["name"]))
+        name = b.get("run_name", b["name"])
+        if (mm := MACHINE.match(name)):
+            runs.setdefault(("machine/" + mm["what"], 0, int(mm["threads"])), []).append(b)
+            continue
+        m = NAME.match(name)
         if not m:
             continue
         threads = 1 if m["threads"] == "serial" else int(m["threads"].split(":")[1])
@@ -84,6 +93,32 @@ def table(title, header, rows):
         print(line(r))
 
 
+def machine_table(fig, sizes, threads):
+    """The machine's ceilings (perf/bench_machine.cpp) and the kernel's share of them."""
+    if not any(k[0].startswith("machine/") for k in fig):
+        return
+    get = lambda bench, n, t: fig.get((bench, n, t))
+    rate = lambda f, name: f and f.counter(name)
+    rows = []
+    for t in threads:
+        fma4, fma8 = rate(get("machine/fma/lanes:4", 0, t), "flops_per_s"), \
+            rate(get("machine/fma/lanes:8", 0, t), "flops_per_s")
+        triad = rate(get("machine/triad", 0, t), "bytes_per_s")
+        row = [t, si(fma4), si(fma8), si(triad)]
+        for n in sizes:
+            k = get("kernel_parallel/force_heat", n, t)
+            ns = k and k.counter("ns_per_pair")
+            flops = KERNEL_FLOPS_PER_PAIR / (ns * 1e-9) if ns else None
+            row += [si(flops), fmt(flops and fma4 and 100 * flops / fma4, ".0f"),
+                    fmt(flops and fma8 and 100 * flops / fma8, ".0f")]
+        rows.append(row)
+    header = ["threads", "FMA flop/s, 4 lanes", "FMA flop/s, 8 lanes", "triad bytes/s"]
+    for n in sizes:
+        header += [f"kernel flop/s {si(n)}", "% of 4-lane", "% of 8-lane"]
+    table(f"The machine's ceilings, same run (kernel at {KERNEL_FLOPS_PER_PAIR} flops per listed pair)",
+          header, rows)
+
+
 def main(argv):
     if len(argv) < 2:
         print(__doc__, file=sys.stderr)
@@ -97,7 +132,7 @@ def main(argv):
         print(f"{' '.join(argv[1:])}: no molten_bench results", file=sys.stderr)
         return 1
     fig = {k: Figure(v) for k, v in runs.items()}
-    sizes = sorted({k[1] for k in fig})
+    sizes = sorted({k[1] for k in fig if not k[0].startswith("machine/")})
     threads = sorted({k[2] for k in fig if k[0] != "kernel_reference"})
     tmax = max(threads)
     get = lambda bench, n, t: fig.get((bench, n, t))
@@ -165,7 +200,9 @@ def main(argv):
           ["N", "listed/particle", "useful/particle", "steps", "rebuilds in them", "listed/particle at end",
            f"ms/step ({tmax} thr)"], rows)
 
-    rows = [[b, si(n), t, len(f.reps), f"{f.time_ms:.3f}", f"{min(f.ms):.3f}", f"{max(f.ms):.3f}",
+    machine_table(fig, sizes, threads)
+
+    rows = [[b, si(n) if n else "-", t, len(f.reps), f"{f.time_ms:.3f}", f"{min(f.ms):.3f}", f"{max(f.ms):.3f}",
              f"{100 * f.spread:.1f}"] + ([f.source] if len(contexts) > 1 else [])
             for (b, n, t), f in sorted(fig.items(), key=lambda kv: (kv[0][1], kv[0][0], kv[0][2]))]
     table("Every benchmark: real time per iteration over the repetitions",
