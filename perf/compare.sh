@@ -12,6 +12,7 @@
 #   --full           the whole table (mean, standard deviation and CV rows too; default:
 #                    median and U-test rows)
 # Exit status: 0 no significant regression, 1 regression, 2 usage or input error.
+# The machine/ benchmarks are printed as the machine's state and never fail.
 # A benchmark with too few repetitions for the U test (under 2 in either file;
 # 9 or more are needed for the test to mean much) is reported and never fails.
 set -euo pipefail
@@ -26,7 +27,7 @@ while (($#)); do
     --threshold) threshold=${2:?--threshold needs a percentage}; shift ;;
     --alpha) alpha=${2:?--alpha needs a p-value}; shift ;;
     --full) full=1 ;;
-    -h|--help) sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "compare.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
     *) files+=("$1") ;;
   esac
@@ -81,7 +82,12 @@ for key in ("host_name", "molten_cpu", "molten_compiler", "molten_flags", "num_c
     if base.get(key) != new.get(key):
         print(f"warning: {key} differs: {base.get(key)!r} vs {new.get(key)!r}: timings may not be comparable")
 for label, c in (("baseline", base), ("contender", new)):
-    if float(c.get("molten_other_cpu_percent", 0) or 0) > 5:
+    try:
+        busy = float(c.get("molten_other_cpu_percent", 0) or 0) > 5
+    except ValueError:  # "?": record.sh could not read /proc/stat
+        busy = False
+        print(f"warning: the {label} run does not say how busy the machine was")
+    if busy:
         print(f"warning: other processes were busy during the {label} run: its timings are suspect")
 
 with open(report_path, encoding="utf-8") as f:
@@ -95,9 +101,14 @@ for r in report:
         old = statistics.median(m["real_time"] for m in r["measurements"])
         new = statistics.median(m["real_time_other"] for m in r["measurements"])
         change[r["name"]] = new / old - 1.0
+# The machine/ benchmarks (perf/bench_machine.cpp) time the machine, not molten:
+# their change says how the two runs' machine states differ and never fails.
+machine = {name: c for name, c in change.items() if name.startswith("machine/")}
+for name, c in sorted(machine.items()):
+    print(f"the machine: {name} {100 * c:+.1f}% (time; not a verdict on the code)")
 regressions, untested = [], []
 for name, c in change.items():
-    if c <= threshold:
+    if c <= threshold or name in machine:
         continue
     p = pvalue.get(name)
     if p is None:

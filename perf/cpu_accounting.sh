@@ -18,23 +18,29 @@ children_cpu() {
 # sets others_wall (s), others_own (CPU-s of this shell's children meanwhile),
 # others_cpu (CPU-s of every other process) and others_percent (others_cpu as a
 # share of all the CPUs' time). Both called directly, for children_cpu's sake.
+# Where /proc/stat cannot be read, others_percent is "?" and others_too_busy fails.
 others_start() {
   children_cpu
-  others_own=$REPLY
-  others_busy=$(busy_ticks)
+  others_children_before=$REPLY
+  others_busy_before=$(busy_ticks) || others_busy_before=""
   others_began=$(date +%s.%N)
 }
 others_stop() {
-  local busy=$(($(busy_ticks) - others_busy))
+  local now
+  now=$(busy_ticks) || now=""
   children_cpu
-  read -r others_wall others_own others_cpu others_percent < <(
-    awk -v a="$others_began" -v b="$(date +%s.%N)" -v busy="$busy" -v hz="$(getconf CLK_TCK)" \
-        -v before="$others_own" -v after="$REPLY" -v n="$(nproc)" \
+  if [[ ! "$now$others_busy_before" =~ ^[0-9]+$ ]] ||
+     ! read -r others_wall others_own others_cpu others_percent < <(
+    awk -v a="$others_began" -v b="$(date +%s.%N)" -v busy="$((now - others_busy_before))" -v hz="$(getconf CLK_TCK)" \
+        -v before="$others_children_before" -v after="$REPLY" -v n="$(nproc)" \
         'BEGIN{wall = b - a; own = after - before; o = busy / hz - own; if (o < 0) o = 0;
-               printf "%.1f %.1f %.1f %.1f\n", wall, own, o, 100 * o / ((wall > 0 ? wall : 1) * n)}')
+               printf "%.1f %.1f %.1f %.1f\n", wall, own, o, 100 * o / ((wall > 0 ? wall : 1) * n)}'); then
+    echo "cpu_accounting.sh: cannot tell how much CPU other processes took" >&2
+    others_wall="?" others_own="?" others_cpu="?" others_percent="?"
+  fi
 }
 # Succeeds when others took enough of the CPUs to make the timings suspect.
-others_too_busy() { awk -v o="$others_percent" 'BEGIN{exit !(o > 5)}'; }
+others_too_busy() { [[ "$others_percent" != "?" ]] && awk -v o="$others_percent" 'BEGIN{exit !(o > 5)}'; }
 
 # Installs python3 where it is missing (apt-get, as root); $1 names the caller in the error.
 need_python3() {

@@ -34,6 +34,9 @@ while (($#)); do
   shift
 done
 
+source "$root/perf/cpu_accounting.sh"
+need_python3 run_benchmarks.sh
+
 cd "$root"
 if [[ -z "$build_dir" ]]; then
   bin_dir=build/release
@@ -55,8 +58,6 @@ args=(--benchmark_out="$out" --benchmark_out_format=json)
 if ((quick)); then
   args+=(--benchmark_filter='N:32000/|^machine/' --benchmark_min_time=0.01 --benchmark_repetitions=1 --molten_steps=20)
 fi
-
-source perf/cpu_accounting.sh
 
 echo "== $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) CPUs; load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "== $bench ${args[*]} ${extra[*]}"

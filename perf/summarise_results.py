@@ -2,7 +2,9 @@
 """Summarises a molten_bench JSON file (--benchmark_out_format=json).
 
 Prints, per size, the headline figures and the parallel/reference kernel ratio,
-both measured in the same run. Every figure is the median over the run's
+both measured in the same run; and, where the run holds perf/bench_machine.cpp's
+machine/ benchmarks, the machine's FMA peaks and triad bandwidth beside the
+kernel's flop rate and its share of each peak. Every figure is the median over the run's
 repetitions; "spread" is (max - min) / median of the real time over them.
 Standard library only.
 
@@ -22,9 +24,15 @@ import sys
 NAME = re.compile(r"^(?P<bench>[a-z_]+(?:/[a-z_]+)?)/N:(?P<n>\d+)/(?P<threads>omp:\d+|serial)")
 MACHINE = re.compile(r"^machine/(?P<what>fma/lanes:\d+|triad)/omp:(?P<threads>\d+)")
 # Flops the force + heat kernel executes per listed pair on the standard
-# workload (docs/performance.md, "Figures at ec85e7a": 56 counted, about 50
-# executed once the minimum image is skipped for rows that do not wrap).
-KERNEL_FLOPS_PER_PAIR = 50
+# workload (docs/performance.md, "Flops per pair"): 56 counted, of which the
+# minimum image's 9 run only on the rows that wrap (the kernel benchmark's
+# rows_wrapping counter; "Figures at ec85e7a").
+KERNEL_FLOPS_UNWRAPPED = 47
+MINIMUM_IMAGE_FLOPS = 9
+
+
+def kernel_flops_per_pair(kernel):
+    return KERNEL_FLOPS_UNWRAPPED + MINIMUM_IMAGE_FLOPS * (kernel.counter("rows_wrapping") or 0.0)
 UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to milliseconds
 
 
@@ -84,6 +92,8 @@ def si(value):
 
 
 def table(title, header, rows):
+    if not rows:  # e.g. the per-size tables of a run of machine/ benchmarks only
+        return
     print(f"\n{title}\n")
     widths = [max(len(str(c)) for c in col) for col in zip(header, *rows)]
     line = lambda cells: "| " + " | ".join(str(c).rjust(w) for c, w in zip(cells, widths)) + " |"
@@ -94,28 +104,30 @@ def table(title, header, rows):
 
 
 def machine_table(fig, sizes, threads):
-    """The machine's ceilings (perf/bench_machine.cpp) and the kernel's share of them."""
+    """The machine's ceilings (perf/bench_machine.cpp) and the kernel's share of
+    them, where both come from one file (one run)."""
     if not any(k[0].startswith("machine/") for k in fig):
         return
     get = lambda bench, n, t: fig.get((bench, n, t))
     rate = lambda f, name: f and f.counter(name)
     rows = []
     for t in threads:
-        fma4, fma8 = rate(get("machine/fma/lanes:4", 0, t), "flops_per_s"), \
-            rate(get("machine/fma/lanes:8", 0, t), "flops_per_s")
-        triad = rate(get("machine/triad", 0, t), "bytes_per_s")
-        row = [t, si(fma4), si(fma8), si(triad)]
+        fma4, fma8 = get("machine/fma/lanes:4", 0, t), get("machine/fma/lanes:8", 0, t)
+        row = [t, si(rate(fma4, "flops_per_s")), si(rate(fma8, "flops_per_s")),
+               si(rate(get("machine/triad", 0, t), "bytes_per_s"))]
         for n in sizes:
             k = get("kernel_parallel/force_heat", n, t)
             ns = k and k.counter("ns_per_pair")
-            flops = KERNEL_FLOPS_PER_PAIR / (ns * 1e-9) if ns else None
-            row += [si(flops), fmt(flops and fma4 and 100 * flops / fma4, ".0f"),
-                    fmt(flops and fma8 and 100 * flops / fma8, ".0f")]
+            flops = kernel_flops_per_pair(k) / (ns * 1e-9) if ns else None
+            share = lambda peak: (100 * flops / peak.counter("flops_per_s")
+                                  if flops and peak and peak.source == k.source else None)
+            row += [si(flops), fmt(share(fma4), ".0f"), fmt(share(fma8), ".0f")]
         rows.append(row)
     header = ["threads", "FMA flop/s, 4 lanes", "FMA flop/s, 8 lanes", "triad bytes/s"]
     for n in sizes:
         header += [f"kernel flop/s {si(n)}", "% of 4-lane", "% of 8-lane"]
-    table(f"The machine's ceilings, same run (kernel at {KERNEL_FLOPS_PER_PAIR} flops per listed pair)",
+    table(f"The machine's ceilings and the kernel's share of them (same file; kernel at "
+          f"{KERNEL_FLOPS_UNWRAPPED} + {MINIMUM_IMAGE_FLOPS} x rows_wrapping flops per listed pair)",
           header, rows)
 
 
