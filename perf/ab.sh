@@ -35,12 +35,12 @@ threshold=5
 quick=0
 out=""
 binaries=()
-given=()  # the options --quick would override
+declare -A given=()  # the options --quick would override, each once
 while (($#)); do
   case "$1" in
-    --rounds) rounds=${2:?--rounds needs a number}; given+=("$1"); shift ;;
-    --repetitions) repetitions=${2:?--repetitions needs a number}; given+=("$1"); shift ;;
-    --sizes) sizes=${2:?--sizes needs a list such as 20,40}; given+=("$1"); shift ;;
+    --rounds) rounds=${2:?--rounds needs a number}; given[$1]=1; shift ;;
+    --repetitions) repetitions=${2:?--repetitions needs a number}; given[$1]=1; shift ;;
+    --sizes) sizes=${2:?--sizes needs a list such as 20,40}; given[$1]=1; shift ;;
     --filter) filter=${2:?--filter needs a regular expression}; shift ;;
     --threshold) threshold=${2:?--threshold needs a percentage}; shift ;;
     --quick) quick=1 ;;
@@ -52,7 +52,7 @@ while (($#)); do
   shift
 done
 if ((quick && ${#given[@]})); then
-  echo "ab.sh: --quick sets its own rounds, repetitions and sizes, so it cannot take ${given[*]}" >&2
+  echo "ab.sh: --quick sets its own rounds, repetitions and sizes, so it cannot take ${!given[*]}" >&2
   exit 2
 fi
 ((${#binaries[@]} == 2)) || { echo "ab.sh: give two builds, A and B (try --help)" >&2; exit 2; }
