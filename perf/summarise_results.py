@@ -4,8 +4,8 @@
 Prints, per size, the headline figures and the parallel/reference kernel ratio,
 both measured in the same run; and, where the run holds perf/bench_machine.cpp's
 machine/ benchmarks, the machine's FMA peaks and triad bandwidth beside the
-kernel's flop rate and its share of each peak. Every figure is the median over the run's
-repetitions; "spread" is (max - min) / median of the real time over them.
+kernel's flop rate and its share of each peak. Every figure is the median over
+the run's repetitions; "spread" is (max - min) / median of the real time over them.
 Standard library only.
 
 usage: perf/summarise_results.py RESULTS.json [MORE.json ...]
@@ -23,6 +23,7 @@ import sys
 
 NAME = re.compile(r"^(?P<bench>[a-z_]+(?:/[a-z_]+)?)/N:(?P<n>\d+)/(?P<threads>omp:\d+|serial)")
 MACHINE = re.compile(r"^machine/(?P<what>fma/lanes:\d+|triad)/omp:(?P<threads>\d+)")
+UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to milliseconds
 # Flops the force + heat kernel executes per listed pair on the standard
 # workload (docs/performance.md, "Flops per pair"): 56 counted, of which the
 # minimum image's 9 run only on the rows that wrap (the kernel benchmark's
@@ -33,7 +34,6 @@ MINIMUM_IMAGE_FLOPS = 9
 
 def kernel_flops_per_pair(kernel):
     return KERNEL_FLOPS_UNWRAPPED + MINIMUM_IMAGE_FLOPS * (kernel.counter("rows_wrapping") or 0.0)
-UNIT = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}  # to milliseconds
 
 
 def load(path, source):
@@ -103,12 +103,9 @@ def table(title, header, rows):
         print(line(r))
 
 
-def machine_table(fig, sizes, threads):
+def machine_table(get, sizes, threads):
     """The machine's ceilings (perf/bench_machine.cpp) and the kernel's share of
-    them, where both come from one file (one run)."""
-    if not any(k[0].startswith("machine/") for k in fig):
-        return
-    get = lambda bench, n, t: fig.get((bench, n, t))
+    them, where both come from one file (one run); nothing without them."""
     rate = lambda f, name: f and f.counter(name)
     rows = []
     for t in threads:
@@ -122,7 +119,8 @@ def machine_table(fig, sizes, threads):
             share = lambda peak: (100 * flops / peak.counter("flops_per_s")
                                   if flops and peak and peak.source == k.source else None)
             row += [si(flops), fmt(share(fma4), ".0f"), fmt(share(fma8), ".0f")]
-        rows.append(row)
+        if any(cell != "-" for cell in row[1:4]):
+            rows.append(row)
     header = ["threads", "FMA flop/s, 4 lanes", "FMA flop/s, 8 lanes", "triad bytes/s"]
     for n in sizes:
         header += [f"kernel flop/s {si(n)}", "% of 4-lane", "% of 8-lane"]
@@ -212,7 +210,7 @@ def main(argv):
           ["N", "listed/particle", "useful/particle", "steps", "rebuilds in them", "listed/particle at end",
            f"ms/step ({tmax} thr)"], rows)
 
-    machine_table(fig, sizes, threads)
+    machine_table(get, sizes, threads)
 
     rows = [[b, si(n) if n else "-", t, len(f.reps), f"{f.time_ms:.3f}", f"{min(f.ms):.3f}", f"{max(f.ms):.3f}",
              f"{100 * f.spread:.1f}"] + ([f.source] if len(contexts) > 1 else [])
