@@ -91,40 +91,54 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
       const Vec n_i = symmetric ? n_nb[i] : 0.0;
       Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
 
-      // N pairs (i, j[l]); lanes outside `live` add nothing. Without `wrap`
-      // the row's minimum-image shifts are all zero (NeighbourList::wraps).
-      auto block = [&](auto wrap, const std::uint32_t* j, Mask live) __attribute__((always_inline)) {
-        Vec xj, yj, zj, psi_j;
-        simd::load_transposed(rec, j, xj, yj, zj, psi_j);
-        Vec dx = xj - xi, dy = yj - yi, dz = zj - zi;
+      // A block of N pairs (i, j[l]) in two stages, so that the rows can be
+      // software-pipelined: the head (the records' loads, the distances, the
+      // gathers) of the next block issues before the tail (the pair formulas
+      // and the sums) of this one. Without `wrap` the row's minimum-image
+      // shifts are all zero (NeighbourList::wraps).
+      struct Head {
+        Vec dx, dy, dz, r2, psi_j, theta_j, n_j, dv_dot_d;
+      };
+      auto head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
+        Head h{};  // the members F leaves unused stay zero, so copying a Head reads no indeterminate value
+        Vec xj, yj, zj;
+        simd::load_transposed(rec, j, xj, yj, zj, h.psi_j);
+        h.dx = xj - xi, h.dy = yj - yi, h.dz = zj - zi;
         if constexpr (decltype(wrap)::value) {
-          dx -= Lx * simd::round_nearest(dx * iLx);
-          dy -= Ly * simd::round_nearest(dy * iLy);
-          dz -= Lz * simd::round_nearest(dz * iLz);
+          h.dx -= Lx * simd::round_nearest(h.dx * iLx);
+          h.dy -= Ly * simd::round_nearest(h.dy * iLy);
+          h.dz -= Lz * simd::round_nearest(h.dz * iLz);
         }
-        const Vec r2 = dx * dx + dy * dy + dz * dz;
+        h.r2 = h.dx * h.dx + h.dy * h.dy + h.dz * h.dz;
+        if constexpr (F.heat) h.theta_j = simd::gather<N>(theta, j);
+        if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
+        if constexpr (F.force && F.damping) {
+          h.dv_dot_d = (simd::gather<N>(vx, j) - vxi) * h.dx + (simd::gather<N>(vy, j) - vyi) * h.dy +
+                       (simd::gather<N>(vz, j) - vzi) * h.dz;
+        }
+        return h;
+      };
+      // Lanes outside `live` add nothing.
+      auto tail = [&](const Head& h, Mask live) __attribute__((always_inline)) {
+        const Vec r2 = h.r2;
         const Mask inside = (r2 < g.cutoff2) & live;
         // Sums as select(inside, sum + term, sum): one masked add or FMA each
         // (AVX-512), where select(inside, term, 0) added a blend or a multiply.
         members = simd::select(inside, members + 1.0, members);
         if constexpr (F.force) {
-          const Vec e = F.thermoelastic ? pair::depth(psi_i, psi_j, cv.two_h_e_o, cv.inv_2h) : cv.e_o;
+          const Vec e = F.thermoelastic ? pair::depth(psi_i, h.psi_j, cv.two_h_e_o, cv.inv_2h) : cv.e_o;
           const pair::PairTermsIn<Vec> t =
               pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, g, cv);
           Vec f_over_r = t.force_over_r;
-          if constexpr (F.damping) {
-            const Vec dv_dot_d = (simd::gather<N>(vx, j) - vxi) * dx + (simd::gather<N>(vy, j) - vyi) * dy +
-                                  (simd::gather<N>(vz, j) - vzi) * dz;
-            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, g, cv);
-          }
-          fxi = simd::select(inside, fxi + f_over_r * dx, fxi);
-          fyi = simd::select(inside, fyi + f_over_r * dy, fyi);
-          fzi = simd::select(inside, fzi + f_over_r * dz, fzi);
+          if constexpr (F.damping) f_over_r += pair::damping_over_r2<F.weight>(r2, h.dv_dot_d, g, cv);
+          fxi = simd::select(inside, fxi + f_over_r * h.dx, fxi);
+          fyi = simd::select(inside, fyi + f_over_r * h.dy, fyi);
+          fzi = simd::select(inside, fzi + f_over_r * h.dz, fzi);
           if constexpr (F.energy) energy_i = simd::select(inside, energy_i + 0.5 * t.energy, energy_i);
         }
         if constexpr (F.heat) {
-          Vec g_ij = pair::heat_term(theta_i, simd::gather<N>(theta, j), r2);
-          if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, simd::gather<N>(n_nb, j));
+          Vec g_ij = pair::heat_term(theta_i, h.theta_j, r2);
+          if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, h.n_j);
           heat = simd::select(inside, heat + g_ij, heat);
         }
       };
@@ -133,13 +147,22 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
       const std::uint32_t count = list.count(i);
       auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
         std::uint32_t k = 0;
-        for (; k + N <= count; k += N) block(wrap, row + k, simd::first_lanes<N>(N));
+        if (count >= N) {
+          // The blocks' sums are taken in row order, as without the pipeline.
+          Head now = head(wrap, row);
+          for (k = N; k + N <= count; k += N) {
+            const Head next = head(wrap, row + k);
+            tail(now, simd::first_lanes<N>(N));
+            now = next;
+          }
+          tail(now, simd::first_lanes<N>(N));
+        }
         if (k < count) {
           // The last block's empty lanes repeat its first neighbour, so they
           // compute finite values that the mask then drops.
           std::uint32_t j[N];
           for (std::uint32_t l = 0; l < N; ++l) j[l] = row[k + l < count ? k + l : k];
-          block(wrap, j, simd::first_lanes<N>(count - k));
+          tail(head(wrap, j), simd::first_lanes<N>(count - k));
         }
       };
       // Once per row, outside the pair loop: most rows are away from the faces.
