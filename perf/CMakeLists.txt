@@ -11,3 +11,8 @@ target_link_libraries(molten_workload PRIVATE molten::core molten::flags)
 # molten_tradeoff: the speed-accuracy study of docs/tradeoff.md (perf/tradeoff_study.sh).
 add_executable(molten_tradeoff tools/tradeoff_study.cpp)
 target_link_libraries(molten_tradeoff PRIVATE molten::core molten::flags)
+
+# molten_bench's option handling (no timing): perf/test_bench_cli.sh.
+if(MOLTEN_BUILD_TESTS)
+  add_test(NAME bench_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_cli.sh $<TARGET_FILE:molten_bench>)
+endif()

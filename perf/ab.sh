@@ -8,9 +8,11 @@
 # runs that sat side by side (perf/ab_summary.py): the median of their time
 # ratios, and an exact sign test over the pairs; and how much of the CPUs other
 # processes took during the rounds (beyond 5 %, the timings are suspect).
+# One-thread benchmarks run pinned to one CPU (molten_bench --molten_pin_1thread),
+# since this VM's two vCPUs differ in speed; the 2-thread ones are not pinned.
 #
 # usage: perf/ab.sh [--rounds K] [--repetitions R] [--sizes LIST] [--filter REGEX]
-#                   [--threshold PCT] [--quick] [--out DIR] A B
+#                   [--threshold PCT] [--no-pin] [--quick] [--out DIR] A B
 #   A, B             a molten_bench binary, or a git commit (built once into
 #                    build/ab/<commit>/molten_bench from a worktree, release preset)
 #   --rounds K       rounds of A B B A (default 4: 8 pairs; the sign test needs 6 pairs
@@ -19,6 +21,8 @@
 #   --sizes LIST     FCC cells per side (default 20,40: 32k and 256k particles)
 #   --filter REGEX   benchmarks to run (default: the kernel and the whole step with heat)
 #   --threshold PCT  a slowdown of B beyond PCT with p < 0.05 fails (default 5)
+#   --no-pin         leave the one-thread benchmarks unpinned; they are also unpinned, with
+#                    a warning, when A or B is a molten_bench from before --molten_pin_1thread
 #   --quick          proves the script runs: 1 round, 32k, 20 steps, min time 0.01 s (CI);
 #                    it sets the rounds, repetitions and sizes, so it refuses those options
 #   --out DIR        where the runs' JSON and summary.md go (default perf/results/ab-<UTC time>)
@@ -33,6 +37,7 @@ sizes=20,40
 filter='^(kernel_parallel/force_heat/|step/verlet_heat/)'
 threshold=5
 quick=0
+pin=1
 out=""
 binaries=()
 declare -A given=()  # the options --quick would override, each once
@@ -43,9 +48,10 @@ while (($#)); do
     --sizes) sizes=${2:?--sizes needs a list such as 20,40}; given[$1]=1; shift ;;
     --filter) filter=${2:?--filter needs a regular expression}; shift ;;
     --threshold) threshold=${2:?--threshold needs a percentage}; shift ;;
+    --no-pin) pin=0 ;;
     --quick) quick=1 ;;
     --out) out=${2:?--out needs a directory}; shift ;;
-    -h|--help) sed -n '2,25p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "ab.sh: unknown option '$1' (try --help)" >&2; exit 2 ;;
     *) binaries+=("$1") ;;
   esac
@@ -111,6 +117,18 @@ else
   args=(--molten_sizes="$sizes" --benchmark_repetitions="$repetitions")
 fi
 args+=(--benchmark_filter="$filter" --benchmark_report_aggregates_only=true --benchmark_out_format=json)
+# An older molten_bench rejects the option it does not know: both sides pin, or neither.
+takes_pin() { "$1" --molten_pin_1thread --benchmark_list_tests=true --benchmark_filter='^$' >/dev/null 2>&1; }
+if ((pin)); then
+  for side in A B; do
+    if ! takes_pin "$out/$side.molten_bench"; then
+      echo "ab.sh: warning: $side's molten_bench has no --molten_pin_1thread: no side pins its one-thread benchmarks" >&2
+      pin=0
+      break
+    fi
+  done
+fi
+((pin)) && args+=(--molten_pin_1thread)
 
 echo "== ab.sh: A = ${binaries[0]}, B = ${binaries[1]}; $rounds rounds of A B B A; $out"
 began=$(date +%s)

@@ -5,7 +5,9 @@ their ratio of median real times, A over B, is B's speed-up on that pair.
 
 Printed per benchmark: A's and B's median time over all their runs, the median
 and range of the pairs' speed-ups, in how many pairs B was faster, and the
-two-sided exact sign test's p-value for "neither is faster". Exits 1 when some
+two-sided exact sign test's p-value for "neither is faster". A line above the
+table says where each side's one-thread benchmarks ran (the runs' context
+molten_pin_1thread; a molten_bench from before that option does not pin). Exits 1 when some
 benchmark has B slower than A by more than --threshold percent (median speed-up)
 with p < --alpha, 2 on unreadable input, else 0.
 """
@@ -20,13 +22,22 @@ import statistics
 import sys
 
 
-def medians(path):
-    """Benchmark name -> median real time of one molten_bench run's JSON."""
+def load(path):
+    """One molten_bench run's JSON."""
     try:
         with open(path, encoding="utf-8") as f:
-            data = json.load(f)
+            return json.load(f)
     except (OSError, json.JSONDecodeError) as e:
         sys.exit(f"ab_summary.py: {path}: {e}")
+
+
+def pinning(data):
+    """Where a run's one-thread benchmarks ran, from its context."""
+    return data.get("context", {}).get("molten_pin_1thread", "off")
+
+
+def medians(data):
+    """Benchmark name -> median real time of one molten_bench run."""
     out = {}
     for b in data.get("benchmarks", []):
         # One repetition reports no aggregates; otherwise the median aggregate.
@@ -55,10 +66,13 @@ def main():
     args = p.parse_args()
 
     runs = {}
+    pins = {"A": set(), "B": set()}
     for path in glob.glob(os.path.join(args.directory, "round*-[AB][12].json")):
         m = re.fullmatch(r"round(\d+)-([AB][12])\.json", os.path.basename(path))
         if m:
-            runs[(int(m.group(1)), m.group(2))] = medians(path)
+            data = load(path)
+            runs[(int(m.group(1)), m.group(2))] = medians(data)
+            pins[m.group(2)[0]].add(pinning(data))
     rounds = sorted({r for r, _ in runs})
     if not rounds:
         sys.exit(f"ab_summary.py: no round*-A1.json ... files in {args.directory}")
@@ -71,6 +85,11 @@ def main():
                     names.append(name)
 
     print(f"A = {args.a}, B = {args.b}: {len(rounds)} rounds of A B B A, {2 * len(rounds)} pairs\n")
+    where = {side: "pinned to " + ", ".join(sorted(p)) if p != {"off"} else "not pinned" for side, p in pins.items()}
+    if where["A"] == where["B"]:
+        print(f"One-thread benchmarks: {where['A']}, both sides.\n")
+    else:
+        print(f"One-thread benchmarks: A {where['A']}, B {where['B']}: the one-thread pairs compare unlike runs.\n")
     print("| benchmark | A | B | B's speed-up, median | range | B faster in | p |")
     print("|---|---|---|---|---|---|---|")
     failed = []

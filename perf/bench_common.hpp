@@ -1,9 +1,10 @@
 #pragma once
 // What every benchmark file shares: the run options parsed by main.cpp, the
-// OpenMP thread-count guard, and the counter helpers.
+// OpenMP thread-count and CPU guard (bench_common.cpp), and the counter helpers.
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
+#include <sched.h>
 
 #include <string>
 #include <vector>
@@ -17,6 +18,7 @@ struct Options {
   long steps = 200;                   // whole-step benchmark: steps timed per run (fixed, see bench_step.cpp)
   bool step_2m = false;               // also the whole step at 2M (about 3 minutes)
   bool step_force = false;            // also the whole step with heat off (step/verlet)
+  int pin_cpu = -1;                   // --molten_pin_1thread: the CPU of one-thread runs (-1: none)
   bool per_benchmark_min_time = true; // false when --benchmark_min_time is given (it must win)
   bool per_benchmark_repetitions = true;  // false when --benchmark_repetitions is given
 };
@@ -39,16 +41,30 @@ std::string thread_tag(int threads);
 void configure(benchmark::internal::Benchmark* b, const Options& options, double min_time);
 inline constexpr int kRepetitions = 3;
 
-// Sets the OpenMP thread count for one benchmark run, restores it afterwards.
+// One-thread runs on one CPU (--molten_pin_1thread): the benchmark VM's two
+// vCPUs differ by up to a quarter in cache and memory speed, so an unpinned
+// one-thread run times whichever CPU it lands on (docs/performance.md, "The
+// two vCPUs are not equal"). Set once by main() before any benchmark runs;
+// -1, the default, pins nothing.
+void pin_single_thread_runs(int cpu);
+[[nodiscard]] int single_thread_cpu();
+
+// Sets the OpenMP thread count for one benchmark run and restores it
+// afterwards. For one thread it also pins the calling thread, which runs a
+// one-thread OpenMP region itself, to single_thread_cpu() when that is set,
+// and restores the thread's CPU mask on the way out, before any later
+// region starts workers (they inherit the mask of the thread that starts them).
 class ScopedThreads {
  public:
-  explicit ScopedThreads(int threads) : saved_(omp_get_max_threads()) { omp_set_num_threads(threads); }
-  ~ScopedThreads() { omp_set_num_threads(saved_); }
+  explicit ScopedThreads(int threads);
+  ~ScopedThreads();
   ScopedThreads(const ScopedThreads&) = delete;
   ScopedThreads& operator=(const ScopedThreads&) = delete;
 
  private:
-  int saved_;
+  int saved_threads_;
+  bool pinned_ = false;
+  cpu_set_t saved_mask_{};
 };
 
 // Counters whose value is per iteration and which are reported per second of real time.

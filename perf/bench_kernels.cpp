@@ -97,6 +97,7 @@ Agreement agreement(Workload& w, const reference::NeighbourSets& sets) {
 }
 
 void kernel_reference(benchmark::State& state, int cells) {
+  const ScopedThreads guard(1);  // serial; the guard pins it with the one-thread runs
   Workload& w = standard_workload(cells);
   const reference::NeighbourSets& sets = reference_sets(cells);
   const Agreement a = agreement(w, sets);

@@ -6,14 +6,20 @@
 //   --molten_steps=200          steps per whole-step measurement
 //   --molten_step_2m            also the whole step at 2M (not run by default: minutes)
 //   --molten_step_force         also the whole step with heat off (step/verlet: LAMMPS' work)
+//   --molten_pin_1thread[=CPU]  runs every one-thread benchmark (the serial reference included)
+//                               on one CPU, by default the first this process may use; the
+//                               others run as they would without it (perf/ab.sh sets it)
 // --benchmark_min_time and --benchmark_repetitions on the command line replace
 // the per-benchmark MinTime and Repetitions set here.
 
 #include <benchmark/benchmark.h>
 #include <omp.h>
+#include <sched.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <string>
@@ -36,17 +42,60 @@ void configure(benchmark::internal::Benchmark* b, const Options& options, double
 
 namespace {
 
-std::vector<int> parse_list(std::string_view text) {
+bool starts_with(const char* arg, std::string_view prefix) { return std::string_view(arg).starts_with(prefix); }
+
+[[noreturn]] void usage_error(const std::string& message) {
+  std::fprintf(stderr, "molten_bench: %s\n", message.c_str());
+  std::exit(2);
+}
+
+// The whole number `text` of option `option`, at least `least`.
+long parse_number(std::string_view option, std::string_view text, long least) {
+  long value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc{} || end != text.data() + text.size() || value < least) {
+    usage_error(std::string(option) + ": '" + std::string(text) + "' is not a whole number of at least " +
+                std::to_string(least));
+  }
+  return value;
+}
+
+// A comma-separated list of whole numbers of at least 1 (--molten_sizes, --molten_threads).
+std::vector<int> parse_list(std::string_view option, std::string_view text) {
   std::vector<int> values;
   std::stringstream in{std::string(text)};
   std::string item;
   while (std::getline(in, item, ',')) {
-    if (!item.empty()) values.push_back(std::stoi(item));
+    const long value = parse_number(option, item, 1);
+    if (value > 1'000'000) usage_error(std::string(option) + "=" + std::string(text) + ": " + item + " is too large");
+    values.push_back(static_cast<int>(value));
   }
+  if (values.empty()) usage_error(std::string(option) + "= needs a list such as 20,40");
   return values;
 }
 
-bool starts_with(const char* arg, std::string_view prefix) { return std::string_view(arg).starts_with(prefix); }
+// The CPU that --molten_pin_1thread[=CPU] names; `value` is what follows the
+// option's name ("" or "=3"). It must be one this process may run on.
+int pin_cpu(std::string_view value) {
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof(allowed), &allowed) != 0) {
+    usage_error("--molten_pin_1thread: cannot read this process's CPU mask");
+  }
+  std::string cpus;
+  int first = -1;
+  for (int c = 0; c < CPU_SETSIZE; ++c) {
+    if (!CPU_ISSET(c, &allowed)) continue;
+    if (first < 0) first = c;
+    cpus += (cpus.empty() ? "" : ",") + std::to_string(c);
+  }
+  if (value.empty()) return first;
+  const long cpu = parse_number("--molten_pin_1thread", value.substr(1), 0);
+  if (cpu >= CPU_SETSIZE || !CPU_ISSET(static_cast<int>(cpu), &allowed)) {
+    usage_error("--molten_pin_1thread=" + std::to_string(cpu) + ": this process may run only on CPUs " + cpus);
+  }
+  return static_cast<int>(cpu);
+}
 
 // Takes the --molten_* arguments out of argv; notes whether --benchmark_min_time is set.
 Options parse_options(int& argc, char** argv) {
@@ -59,15 +108,17 @@ Options parse_options(int& argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     if (starts_with(a, "--molten_sizes=")) {
-      o.sizes = parse_list(a + std::strlen("--molten_sizes="));
+      o.sizes = parse_list("--molten_sizes", a + std::strlen("--molten_sizes="));
     } else if (starts_with(a, "--molten_threads=")) {
-      o.threads = parse_list(a + std::strlen("--molten_threads="));
+      o.threads = parse_list("--molten_threads", a + std::strlen("--molten_threads="));
     } else if (starts_with(a, "--molten_steps=")) {
-      o.steps = std::stol(a + std::strlen("--molten_steps="));
+      o.steps = parse_number("--molten_steps", a + std::strlen("--molten_steps="), 1);
     } else if (std::string_view(a) == "--molten_step_2m") {
       o.step_2m = true;
     } else if (std::string_view(a) == "--molten_step_force") {
       o.step_force = true;
+    } else if (std::string_view(a) == "--molten_pin_1thread" || starts_with(a, "--molten_pin_1thread=")) {
+      o.pin_cpu = pin_cpu(std::string_view(a).substr(std::strlen("--molten_pin_1thread")));
     } else {
       if (starts_with(a, "--benchmark_min_time")) o.per_benchmark_min_time = false;
       if (starts_with(a, "--benchmark_repetitions")) o.per_benchmark_repetitions = false;
@@ -96,6 +147,9 @@ int main(int argc, char** argv) {
   }
   benchmark::AddCustomContext("molten_threads", threads);
   benchmark::AddCustomContext("molten_steps", std::to_string(options.steps));
+  pin_single_thread_runs(options.pin_cpu);
+  benchmark::AddCustomContext("molten_pin_1thread",
+                              options.pin_cpu < 0 ? "off" : "CPU " + std::to_string(options.pin_cpu));
   const WorkloadParameters p;
   benchmark::AddCustomContext("workload", "FCC r_o=1, lattice_box, default PairModel, skin " + std::to_string(p.skin) +
                                               ", jitter " + std::to_string(p.jitter) + ", psi 0..3 sinusoidal");

@@ -29,19 +29,22 @@ check("2 of 2 gives 0.5", ab_summary.sign_test(2, 0) == 0.5)
 check("no pairs give 1", ab_summary.sign_test(0, 0) == 1.0)
 
 
-def write_rounds(directory, a_ms, b_ms):
-    """One benchmark, 'k/N:1', with A's and B's median times per round (lists of 2 per round)."""
+def write_rounds(directory, a_ms, b_ms, pins=(None, None)):
+    """One benchmark, 'k/N:1', with A's and B's median times per round (lists of 2 per round);
+    pins: A's and B's molten_pin_1thread context (None: none, as from an older molten_bench)."""
     for r, (a, b) in enumerate(zip(a_ms, b_ms), start=1):
         for slot, t in (("A1", a[0]), ("B1", b[0]), ("B2", b[1]), ("A2", a[1])):
             bench = [{"run_name": "k/N:1/real_time", "run_type": "aggregate", "aggregate_name": name,
                       "real_time": t * scale, "time_unit": "ms"} for name, scale in (("mean", 1.1), ("median", 1.0))]
+            pin = pins[0 if slot[0] == "A" else 1]
+            context = {} if pin is None else {"molten_pin_1thread": pin}
             with open(os.path.join(directory, f"round{r}-{slot}.json"), "w", encoding="utf-8") as f:
-                json.dump({"benchmarks": bench}, f)
+                json.dump({"context": context, "benchmarks": bench}, f)
 
 
-def summary(a_ms, b_ms, *extra):
+def summary(a_ms, b_ms, *extra, pins=(None, None)):
     with tempfile.TemporaryDirectory() as d:
-        write_rounds(d, a_ms, b_ms)
+        write_rounds(d, a_ms, b_ms, pins)
         run = subprocess.run([sys.executable, ab_summary.__file__, d, *extra], capture_output=True, text=True)
         return run.returncode, run.stdout
 
@@ -67,6 +70,13 @@ check("a linear drift within the rounds cancels", code == 0 and "| 4 of 8 |" in 
 # One round cannot fail: 2 pairs give p = 0.5.
 code, _ = summary([[1.0, 1.0]], [[2.0, 2.0]])
 check("one round never fails", code == 0)
+# The pinning line: from the runs' context, an older binary's runs unpinned.
+_, out = summary([[1.0, 1.0]], [[1.0, 1.0]])
+check("runs without the context are not pinned", "One-thread benchmarks: not pinned, both sides." in out)
+_, out = summary([[1.0, 1.0]], [[1.0, 1.0]], pins=("CPU 0", "CPU 0"))
+check("pinned runs say so", "One-thread benchmarks: pinned to CPU 0, both sides." in out)
+_, out = summary([[1.0, 1.0]], [[1.0, 1.0]], pins=(None, "CPU 0"))
+check("unlike sides are flagged", "A not pinned, B pinned to CPU 0: the one-thread pairs compare unlike runs" in out)
 
 if failures:
     sys.exit(f"{len(failures)} check(s) failed")

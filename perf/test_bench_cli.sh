@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# molten_bench's own options: bad values are refused with a message that names
+# the option, and --molten_pin_1thread pins only where this process may run.
+# Usage: test_bench_cli.sh MOLTEN_BENCH (ctest runs it; no timing is checked).
+set -u
+bench=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+expect() {  # expect CODE DESCRIPTION MESSAGE-REGEX COMMAND...: exit CODE, and stdout+stderr match MESSAGE-REGEX
+  local want=$1 what=$2 message=$3
+  shift 3
+  "$@" >"$work/out" 2>&1
+  local got=$?
+  if [ "$got" -ne "$want" ] || ! grep -Eq -- "$message" "$work/out"; then
+    echo "FAIL: $what: exit $got (expected $want), output:"; cat "$work/out"; failures=$((failures + 1))
+  else
+    echo "ok: $what"; passes=$((passes + 1))
+  fi
+}
+list=(--benchmark_list_tests=true)
+
+expect 0 "the suite lists its benchmarks" '^step/verlet_heat/N:32000/omp:1/' "$bench" "${list[@]}" --molten_sizes=20
+expect 2 "a size that is no number" "--molten_sizes: 'x' is not a whole number of at least 1" \
+  "$bench" "${list[@]}" --molten_sizes=20,x
+expect 2 "an empty size list" "--molten_sizes= needs a list" "$bench" "${list[@]}" --molten_sizes=
+expect 2 "zero threads" "--molten_threads: '0' is not a whole number of at least 1" \
+  "$bench" "${list[@]}" --molten_threads=0
+expect 2 "steps with trailing text" "--molten_steps: '20s' is not a whole number" "$bench" "${list[@]}" --molten_steps=20s
+expect 2 "a CPU that is no number" "--molten_pin_1thread: 'a' is not a whole number of at least 0" \
+  "$bench" "${list[@]}" --molten_pin_1thread=a
+expect 2 "a CPU outside the process's mask" "--molten_pin_1thread=4095: this process may run only on CPUs " \
+  "$bench" "${list[@]}" --molten_pin_1thread=4095
+expect 1 "an unknown option still goes to Google Benchmark" "unrecognized command-line flag" \
+  "$bench" "${list[@]}" --molten_pin
+if [ "$(nproc)" -ge 2 ] && command -v taskset >/dev/null; then
+  expect 2 "CPU 0 from a process confined to CPU 1" "may run only on CPUs 1$" \
+    taskset -c 1 "$bench" "${list[@]}" --molten_pin_1thread=0
+fi
+
+# A pinned run: the one-thread benchmarks run, and the context says where.
+expect 0 "a pinned one-thread run" 'machine/fma' "$bench" --molten_pin_1thread --molten_threads=1 \
+  --benchmark_filter='^machine/fma/' --benchmark_min_time=0.01 --benchmark_repetitions=1 \
+  --benchmark_out="$work/pinned.json" --benchmark_out_format=json
+expect 0 "its JSON names the CPU" '"molten_pin_1thread": "CPU [0-9]+"' cat "$work/pinned.json"
+expect 0 "an unpinned run says so" '"molten_pin_1thread": "off"' "$bench" --molten_threads=1 \
+  --benchmark_filter='^machine/fma/' --benchmark_min_time=0.01 --benchmark_repetitions=1 \
+  --benchmark_out=/dev/stdout --benchmark_out_format=json
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
