@@ -81,6 +81,12 @@ for label, path, c in (("baseline ", base_path, base), ("contender", new_path, n
 for key in ("host_name", "molten_cpu", "molten_compiler", "molten_flags", "num_cpus"):
     if base.get(key) != new.get(key):
         print(f"warning: {key} differs: {base.get(key)!r} vs {new.get(key)!r}: timings may not be comparable")
+# Pinned one-thread runs time one chosen CPU (molten_bench --molten_pin_1thread);
+# files from before the option ran unpinned.
+pins = [c.get("molten_pin_1thread", "off") for c in (base, new)]
+if pins[0] != pins[1]:
+    print(f"warning: one-thread benchmarks pinned {pins[0]!r} in the baseline, {pins[1]!r} in the contender: "
+          "their timings are not comparable")
 for label, c in (("baseline", base), ("contender", new)):
     try:
         busy = float(c.get("molten_other_cpu_percent", 0) or 0) > 5
