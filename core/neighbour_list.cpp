@@ -317,10 +317,12 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // gets 1/32 headroom, so that a slowly growing list reallocates rarely.
   const std::size_t capacity = indices_.capacity();
   if (total > capacity || capacity - total > total / 16) {
-    std::vector<std::uint32_t>().swap(indices_);  // the old rows go before the new ones come
+    decltype(indices_)().swap(indices_);  // the old rows go before the new ones come
     indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0));
     advise_huge_pages(indices_.data(), indices_.capacity() * sizeof(std::uint32_t));
   }
+  // No zero-fill (UninitialisedAllocator): the loop below writes [0, total),
+  // and is the first touch of fresh pages, spread over the team.
   indices_.resize(total);
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {

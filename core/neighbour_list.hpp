@@ -16,6 +16,7 @@
 #include "box.hpp"
 #include "cell_grid.hpp"
 #include "particle_store.hpp"
+#include "uninitialised_allocator.hpp"
 
 namespace molten {
 
@@ -78,7 +79,8 @@ class NeighbourList {
   long builds_ = 0;
   CellGrid grid_;
   std::vector<std::size_t> offsets_;
-  std::vector<std::uint32_t> indices_;
+  // Grows without a zero-fill: build_lists' parallel copy writes every entry.
+  std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> indices_;
   std::vector<std::uint8_t> wraps_;    // per row: i near a periodic face at the build, or every row (wraps())
   std::vector<double> x0_, y0_, z0_;   // positions at the last build
 };

@@ -117,15 +117,19 @@ else
   args=(--molten_sizes="$sizes" --benchmark_repetitions="$repetitions")
 fi
 args+=(--benchmark_filter="$filter" --benchmark_report_aggregates_only=true --benchmark_out_format=json)
-# An older molten_bench rejects the option it does not know: both sides pin, or neither.
-takes_pin() { "$1" --molten_pin_1thread --benchmark_list_tests=true --benchmark_filter='^$' >/dev/null 2>&1; }
+# An older molten_bench rejects the option as an unrecognised flag: then
+# neither side pins. Any other failure of the probe is an error.
 if ((pin)); then
   for side in A B; do
-    if ! takes_pin "$out/$side.molten_bench"; then
+    probe=$("$out/$side.molten_bench" --molten_pin_1thread --benchmark_list_tests=true --benchmark_filter='^$' 2>&1) && continue
+    if grep -q "unrecognized command-line flag: --molten_pin_1thread" <<<"$probe"; then
       echo "ab.sh: warning: $side's molten_bench has no --molten_pin_1thread: no side pins its one-thread benchmarks" >&2
       pin=0
       break
     fi
+    echo "$probe" >&2
+    echo "ab.sh: $side's molten_bench failed its --molten_pin_1thread probe (above)" >&2
+    exit 2
   done
 fi
 ((pin)) && args+=(--molten_pin_1thread)

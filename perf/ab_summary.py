@@ -85,7 +85,16 @@ def main():
                     names.append(name)
 
     print(f"A = {args.a}, B = {args.b}: {len(rounds)} rounds of A B B A, {2 * len(rounds)} pairs\n")
-    where = {side: "pinned to " + ", ".join(sorted(p)) if p != {"off"} else "not pinned" for side, p in pins.items()}
+    where = {}
+    for side, p in pins.items():
+        if not p:
+            where[side] = "no runs"
+        elif len(p) > 1:
+            where[side] = "mixed (" + ", ".join(sorted(p)) + ")"
+        elif p == {"off"}:
+            where[side] = "not pinned"
+        else:
+            where[side] = "pinned to " + next(iter(p))
     if where["A"] == where["B"]:
         print(f"One-thread benchmarks: {where['A']}, both sides.\n")
     else:

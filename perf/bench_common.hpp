@@ -54,6 +54,8 @@ void pin_single_thread_runs(int cpu);
 // one-thread OpenMP region itself, to single_thread_cpu() when that is set,
 // and restores the thread's CPU mask on the way out, before any later
 // region starts workers (they inherit the mask of the thread that starts them).
+// So a pinned benchmark must not start workers itself (a num_threads clause
+// above 1): they would stay on the pinned CPU for every later run.
 class ScopedThreads {
  public:
   explicit ScopedThreads(int threads);

@@ -49,30 +49,36 @@ bool starts_with(const char* arg, std::string_view prefix) { return std::string_
   std::exit(2);
 }
 
-// The whole number `text` of option `option`, at least `least`.
-long parse_number(std::string_view option, std::string_view text, long least) {
+// The whole number `text` of option `option`, in [least, most].
+long parse_number(std::string_view option, std::string_view text, long least, long most) {
   long value = 0;
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc{} || end != text.data() + text.size() || value < least) {
-    usage_error(std::string(option) + ": '" + std::string(text) + "' is not a whole number of at least " +
-                std::to_string(least));
+  if (text.empty() || (error != std::errc{} && error != std::errc::result_out_of_range) ||
+      end != text.data() + text.size()) {
+    usage_error(std::string(option) + ": '" + std::string(text) + "' is not a whole number");
+  }
+  if (error == std::errc::result_out_of_range || value < least || value > most) {
+    usage_error(std::string(option) + ": " + std::string(text) + " is outside " + std::to_string(least) + ".." +
+                std::to_string(most));
   }
   return value;
 }
 
-// A comma-separated list of whole numbers of at least 1 (--molten_sizes, --molten_threads).
-std::vector<int> parse_list(std::string_view option, std::string_view text) {
+// A comma-separated list of whole numbers in [1, most] (--molten_sizes, --molten_threads).
+std::vector<int> parse_list(std::string_view option, std::string_view text, long most) {
+  if (text.empty() || text.back() == ',') {
+    usage_error(std::string(option) + "=" + std::string(text) + ": give a list such as 20,40");
+  }
   std::vector<int> values;
   std::stringstream in{std::string(text)};
   std::string item;
-  while (std::getline(in, item, ',')) {
-    const long value = parse_number(option, item, 1);
-    if (value > 1'000'000) usage_error(std::string(option) + "=" + std::string(text) + ": " + item + " is too large");
-    values.push_back(static_cast<int>(value));
-  }
-  if (values.empty()) usage_error(std::string(option) + "= needs a list such as 20,40");
+  while (std::getline(in, item, ',')) values.push_back(static_cast<int>(parse_number(option, item, 1, most)));
   return values;
 }
+
+// 4 n^3 particles must be indexable by the lists' 32-bit indices.
+constexpr long kMaxCells = 1023;
+constexpr long kMaxThreads = 4096;
 
 // The CPU that --molten_pin_1thread[=CPU] names; `value` is what follows the
 // option's name ("" or "=3"). It must be one this process may run on.
@@ -90,8 +96,8 @@ int pin_cpu(std::string_view value) {
     cpus += (cpus.empty() ? "" : ",") + std::to_string(c);
   }
   if (value.empty()) return first;
-  const long cpu = parse_number("--molten_pin_1thread", value.substr(1), 0);
-  if (cpu >= CPU_SETSIZE || !CPU_ISSET(static_cast<int>(cpu), &allowed)) {
+  const long cpu = parse_number("--molten_pin_1thread", value.substr(1), 0, CPU_SETSIZE - 1);
+  if (!CPU_ISSET(static_cast<int>(cpu), &allowed)) {
     usage_error("--molten_pin_1thread=" + std::to_string(cpu) + ": this process may run only on CPUs " + cpus);
   }
   return static_cast<int>(cpu);
@@ -108,11 +114,11 @@ Options parse_options(int& argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const char* a = argv[i];
     if (starts_with(a, "--molten_sizes=")) {
-      o.sizes = parse_list("--molten_sizes", a + std::strlen("--molten_sizes="));
+      o.sizes = parse_list("--molten_sizes", a + std::strlen("--molten_sizes="), kMaxCells);
     } else if (starts_with(a, "--molten_threads=")) {
-      o.threads = parse_list("--molten_threads", a + std::strlen("--molten_threads="));
+      o.threads = parse_list("--molten_threads", a + std::strlen("--molten_threads="), kMaxThreads);
     } else if (starts_with(a, "--molten_steps=")) {
-      o.steps = parse_number("--molten_steps", a + std::strlen("--molten_steps="), 1);
+      o.steps = parse_number("--molten_steps", a + std::strlen("--molten_steps="), 1, 1'000'000'000);
     } else if (std::string_view(a) == "--molten_step_2m") {
       o.step_2m = true;
     } else if (std::string_view(a) == "--molten_step_force") {

@@ -22,16 +22,23 @@ expect() {  # expect CODE DESCRIPTION MESSAGE-REGEX COMMAND...: exit CODE, and s
 list=(--benchmark_list_tests=true)
 
 expect 0 "the suite lists its benchmarks" '^step/verlet_heat/N:32000/omp:1/' "$bench" "${list[@]}" --molten_sizes=20
-expect 2 "a size that is no number" "--molten_sizes: 'x' is not a whole number of at least 1" \
+expect 2 "a size that is no number" "--molten_sizes: 'x' is not a whole number" \
   "$bench" "${list[@]}" --molten_sizes=20,x
-expect 2 "an empty size list" "--molten_sizes= needs a list" "$bench" "${list[@]}" --molten_sizes=
-expect 2 "zero threads" "--molten_threads: '0' is not a whole number of at least 1" \
-  "$bench" "${list[@]}" --molten_threads=0
+expect 2 "an empty size list" "--molten_sizes=: give a list such as 20,40" "$bench" "${list[@]}" --molten_sizes=
+expect 2 "a size list ending in a comma" "--molten_sizes=20,40,: give a list" "$bench" "${list[@]}" --molten_sizes=20,40,
+expect 2 "an empty item" "--molten_sizes: '' is not a whole number" "$bench" "${list[@]}" --molten_sizes=20,,40
+expect 2 "a size past the 32-bit indices" "--molten_sizes: 1024 is outside 1..1023" \
+  "$bench" "${list[@]}" --molten_sizes=1024
+expect 2 "zero threads" "--molten_threads: 0 is outside 1..4096" "$bench" "${list[@]}" --molten_threads=0
 expect 2 "steps with trailing text" "--molten_steps: '20s' is not a whole number" "$bench" "${list[@]}" --molten_steps=20s
-expect 2 "a CPU that is no number" "--molten_pin_1thread: 'a' is not a whole number of at least 0" \
+expect 2 "steps past a long" "--molten_steps: 99999999999999999999 is outside" \
+  "$bench" "${list[@]}" --molten_steps=99999999999999999999
+expect 2 "a CPU that is no number" "--molten_pin_1thread: 'a' is not a whole number" \
   "$bench" "${list[@]}" --molten_pin_1thread=a
-expect 2 "a CPU outside the process's mask" "--molten_pin_1thread=4095: this process may run only on CPUs " \
-  "$bench" "${list[@]}" --molten_pin_1thread=4095
+expect 2 "a CPU past the CPU set" "--molten_pin_1thread: 5000 is outside 0.." \
+  "$bench" "${list[@]}" --molten_pin_1thread=5000
+expect 2 "a CPU outside the process's mask" "--molten_pin_1thread=1023: this process may run only on CPUs " \
+  "$bench" "${list[@]}" --molten_pin_1thread=1023
 expect 1 "an unknown option still goes to Google Benchmark" "unrecognized command-line flag" \
   "$bench" "${list[@]}" --molten_pin
 if [ "$(nproc)" -ge 2 ] && command -v taskset >/dev/null; then
