@@ -13,7 +13,6 @@ int pinned_cpu = -1;
 }  // namespace
 
 void pin_single_thread_runs(int cpu) { pinned_cpu = cpu; }
-int single_thread_cpu() { return pinned_cpu; }
 
 ScopedThreads::ScopedThreads(int threads) : saved_threads_(omp_get_max_threads()) {
   omp_set_num_threads(threads);

@@ -47,11 +47,10 @@ inline constexpr int kRepetitions = 3;
 // two vCPUs are not equal"). Set once by main() before any benchmark runs;
 // -1, the default, pins nothing.
 void pin_single_thread_runs(int cpu);
-[[nodiscard]] int single_thread_cpu();
 
 // Sets the OpenMP thread count for one benchmark run and restores it
 // afterwards. For one thread it also pins the calling thread, which runs a
-// one-thread OpenMP region itself, to single_thread_cpu() when that is set,
+// one-thread OpenMP region itself, to that CPU when one is set,
 // and restores the thread's CPU mask on the way out, before any later
 // region starts workers (they inherit the mask of the thread that starts them).
 // So a pinned benchmark must not start workers itself (a num_threads clause
