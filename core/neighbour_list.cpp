@@ -156,9 +156,14 @@ Scratch<T> scratch(std::size_t n) {
   return Scratch<T>(static_cast<T*>(p));
 }
 
+constexpr std::size_t kCacheLine = 64;
+
 // One thread's rows, appended block after block. Grows without
 // value-initialisation: the scan writes every candidate and keeps the ones in range.
-class RowBuffer {
+// One cache line each: the threads' buffers sit side by side in a vector, and
+// each writes its size after every row, which on a shared line cost the scan
+// on two threads a third of its speed (docs/performance.md).
+class alignas(kCacheLine) RowBuffer {
  public:
   // Room for `extra` more entries past size().
   std::uint32_t* reserve_tail(std::size_t extra) {
