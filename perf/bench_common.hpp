@@ -18,6 +18,8 @@ struct Options {
   long steps = 200;                   // whole-step benchmark: steps timed per run (fixed, see bench_step.cpp)
   bool step_2m = false;               // also the whole step at 2M (about 3 minutes)
   bool step_force = false;            // also the whole step with heat off (step/verlet)
+  std::vector<double> skins;          // --molten_skins: the skin study (step_skin), none by default
+  long skin_warmup = 2000;            // steps run untimed before the skin study's window
   int pin_cpu = -1;                   // --molten_pin_1thread: the CPU of one-thread runs (-1: none)
   bool per_benchmark_min_time = true; // false when --benchmark_min_time is given (it must win)
   bool per_benchmark_repetitions = true;  // false when --benchmark_repetitions is given

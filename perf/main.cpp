@@ -6,6 +6,9 @@
 //   --molten_steps=200          steps per whole-step measurement
 //   --molten_step_2m            also the whole step at 2M (not run by default: minutes)
 //   --molten_step_force         also the whole step with heat off (step/verlet: LAMMPS' work)
+//   --molten_skins=0.1,0.2,0.3  the skin study: the whole step after the lattice's collapse, at
+//                               each skin (step_skin, bench_step.cpp; not run by default)
+//   --molten_skin_warmup=2000   steps run untimed before the study's window of --molten_steps
 //   --molten_pin_1thread[=CPU]  runs every one-thread benchmark (the serial reference included)
 //                               on one CPU, by default the first this process may use; the
 //                               others run as they would without it (perf/ab.sh sets it)
@@ -64,21 +67,47 @@ long parse_number(std::string_view option, std::string_view text, long least, lo
   return value;
 }
 
-// A comma-separated list of whole numbers in [1, most] (--molten_sizes, --molten_threads).
-std::vector<int> parse_list(std::string_view option, std::string_view text, long most) {
+// The items of a comma-separated list, each read by parse(item).
+template <class Parse>
+auto parse_items(std::string_view option, std::string_view text, const char* example, Parse parse) {
   if (text.empty() || text.back() == ',') {
-    usage_error(std::string(option) + "=" + std::string(text) + ": give a list such as 20,40");
+    usage_error(std::string(option) + "=" + std::string(text) + ": give a list such as " + example);
   }
-  std::vector<int> values;
+  std::vector<decltype(parse(std::string()))> values;
   std::stringstream in{std::string(text)};
   std::string item;
-  while (std::getline(in, item, ',')) values.push_back(static_cast<int>(parse_number(option, item, 1, most)));
+  while (std::getline(in, item, ',')) values.push_back(parse(item));
   return values;
+}
+
+// A comma-separated list of whole numbers in [1, most] (--molten_sizes, --molten_threads).
+std::vector<int> parse_list(std::string_view option, std::string_view text, long most) {
+  return parse_items(option, text, "20,40",
+                     [&](const std::string& item) { return static_cast<int>(parse_number(option, item, 1, most)); });
+}
+
+// A comma-separated list of decimals in (0, most] (--molten_skins).
+std::vector<double> parse_decimal_list(std::string_view option, std::string_view text, double most) {
+  return parse_items(option, text, "0.1,0.2", [&](const std::string& item) {
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
+    if (item.empty() || error != std::errc{} || end != item.data() + item.size()) {
+      usage_error(std::string(option) + ": '" + item + "' is not a decimal number");
+    }
+    if (!(value > 0.0 && value <= most)) {
+      char bound[32];
+      std::snprintf(bound, sizeof(bound), "%g", most);
+      usage_error(std::string(option) + ": " + item + " is outside (0, " + bound + "]");
+    }
+    return value;
+  });
 }
 
 // 4 n^3 particles must be indexable by the lists' 32-bit indices.
 constexpr long kMaxCells = 1023;
 constexpr long kMaxThreads = 4096;
+// Skins in units of r_o; the list range r_b + skin must stay within half the box.
+constexpr double kMaxSkin = 1.0;
 
 // The CPU that --molten_pin_1thread[=CPU] names; `value` is what follows the
 // option's name ("" or "=3"). It must be one this process may run on.
@@ -123,6 +152,10 @@ Options parse_options(int& argc, char** argv) {
       o.step_2m = true;
     } else if (std::string_view(a) == "--molten_step_force") {
       o.step_force = true;
+    } else if (starts_with(a, "--molten_skins=")) {
+      o.skins = parse_decimal_list("--molten_skins", a + std::strlen("--molten_skins="), kMaxSkin);
+    } else if (starts_with(a, "--molten_skin_warmup=")) {
+      o.skin_warmup = parse_number("--molten_skin_warmup", a + std::strlen("--molten_skin_warmup="), 0, 1'000'000'000);
     } else if (std::string_view(a) == "--molten_pin_1thread" || starts_with(a, "--molten_pin_1thread=")) {
       o.pin_cpu = pin_cpu(std::string_view(a).substr(std::strlen("--molten_pin_1thread")));
     } else {
@@ -156,6 +189,9 @@ int main(int argc, char** argv) {
   pin_single_thread_runs(options.pin_cpu);
   benchmark::AddCustomContext("molten_pin_1thread",
                               options.pin_cpu < 0 ? "off" : "CPU " + std::to_string(options.pin_cpu));
+  if (!options.skins.empty()) {
+    benchmark::AddCustomContext("molten_skin_warmup", std::to_string(options.skin_warmup));
+  }
   const WorkloadParameters p;
   benchmark::AddCustomContext("workload", "FCC r_o=1, lattice_box, default PairModel, skin " + std::to_string(p.skin) +
                                               ", jitter " + std::to_string(p.jitter) + ", psi 0..3 sinusoidal");

@@ -41,6 +41,13 @@ expect 2 "a CPU outside the process's mask" "--molten_pin_1thread=1023: this pro
   "$bench" "${list[@]}" --molten_pin_1thread=1023
 expect 1 "an unknown option still goes to Google Benchmark" "unrecognized command-line flag" \
   "$bench" "${list[@]}" --molten_pin
+expect 0 "the skin study lists one benchmark per skin" '^step_skin/skin:0.30/N:32000/omp:1/' \
+  "$bench" "${list[@]}" --molten_sizes=20 --molten_threads=1 --molten_skins=0.1,0.3
+expect 2 "a skin that is no number" "--molten_skins: '0.1x' is not a decimal number" \
+  "$bench" "${list[@]}" --molten_skins=0.1x
+expect 2 "a skin of zero" "--molten_skins: 0 is outside \\(0, 1\\]" "$bench" "${list[@]}" --molten_skins=0.2,0
+expect 2 "a skin list ending in a comma" "--molten_skins=0.2,: give a list" "$bench" "${list[@]}" --molten_skins=0.2,
+expect 2 "a negative warm-up" "--molten_skin_warmup: -1 is outside 0.." "$bench" "${list[@]}" --molten_skin_warmup=-1
 if [ "$(nproc)" -ge 2 ] && command -v taskset >/dev/null; then
   expect 2 "CPU 0 from a process confined to CPU 1" "may run only on CPUs 1$" \
     taskset -c 1 "$bench" "${list[@]}" --molten_pin_1thread=0
