@@ -28,6 +28,8 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <utility>
 
 #include "core/simulation.hpp"
@@ -60,7 +62,7 @@ void time_steps(benchmark::State& state, Simulation& sim) {
   state.counters["particle_steps_per_s"] = per_second(n);
   state.counters["steps"] = steps;
   state.counters["rebuilds"] = rebuilds;
-  state.counters["steps_per_rebuild"] = rebuilds > 0.0 ? steps / rebuilds : steps;
+  state.counters["rebuilds_per_step"] = rebuilds / steps;
   state.counters["entries_per_particle_end"] = static_cast<double>(sim.neighbours().pair_entries()) / n;
   state.counters["bytes_per_particle"] = static_cast<double>(sim.store().bytes() + sim.neighbours().bytes()) / n;
 }
@@ -92,8 +94,16 @@ void step_skin(benchmark::State& state, int cells, int threads, double skin, lon
   const Workload& w = standard_workload(cells);
   NeighbourSettings neighbours = w.neighbours;
   neighbours.skin = skin;
-  Simulation sim(start, w.box, w.model, integrator, neighbours, Path::parallel);
-  time_steps(state, sim);
+  // A skin whose list range passes half the box (a small size) is refused
+  // here, for this benchmark only.
+  std::optional<Simulation> sim;
+  try {
+    sim.emplace(start, w.box, w.model, integrator, neighbours, Path::parallel);
+  } catch (const std::invalid_argument& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  time_steps(state, *sim);
   state.counters["skin"] = skin;
 }
 
@@ -119,7 +129,7 @@ void register_step_benchmarks(const Options& options) {
     for (const double skin : options.skins) {
       for (const int threads : options.threads) {
         char tag[32];
-        std::snprintf(tag, sizeof(tag), "skin:%.2f/", skin);
+        std::snprintf(tag, sizeof(tag), "skin:%g/", skin);
         const std::string name = "step_skin/" + std::string(tag) + size_tag(cells) + "/" + thread_tag(threads);
         auto* b = benchmark::RegisterBenchmark(name.c_str(), step_skin, cells, threads, skin, options.skin_warmup,
                                                options.max_threads);

@@ -8,7 +8,8 @@
 //   --molten_step_force         also the whole step with heat off (step/verlet: LAMMPS' work)
 //   --molten_skins=0.1,0.2,0.3  the skin study: the whole step after the lattice's collapse, at
 //                               each skin (step_skin, bench_step.cpp; not run by default)
-//   --molten_skin_warmup=2000   steps run untimed before the study's window of --molten_steps
+//   --molten_skin_warmup=2000   steps run untimed before the study's window of --molten_steps,
+//                               once per size (at 256k about two minutes)
 //   --molten_pin_1thread[=CPU]  runs every one-thread benchmark (the serial reference included)
 //                               on one CPU, by default the first this process may use; the
 //                               others run as they would without it (perf/ab.sh sets it)
@@ -91,10 +92,12 @@ std::vector<double> parse_decimal_list(std::string_view option, std::string_view
   return parse_items(option, text, "0.1,0.2", [&](const std::string& item) {
     double value = 0.0;
     const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
-    if (item.empty() || error != std::errc{} || end != item.data() + item.size()) {
+    if (item.empty() || (error != std::errc{} && error != std::errc::result_out_of_range) ||
+        end != item.data() + item.size()) {
       usage_error(std::string(option) + ": '" + item + "' is not a decimal number");
     }
-    if (!(value > 0.0 && value <= most)) {
+    // NaN fails both comparisons.
+    if (error == std::errc::result_out_of_range || !(value > 0.0 && value <= most)) {
       char bound[32];
       std::snprintf(bound, sizeof(bound), "%g", most);
       usage_error(std::string(option) + ": " + item + " is outside (0, " + bound + "]");
@@ -103,10 +106,24 @@ std::vector<double> parse_decimal_list(std::string_view option, std::string_view
   });
 }
 
+// The skins as the benchmark names print them (%g): two that print alike
+// would give two benchmarks one name.
+void require_distinct_names(const std::vector<double>& skins) {
+  for (std::size_t a = 0; a < skins.size(); ++a) {
+    for (std::size_t b = 0; b < a; ++b) {
+      char first[32], second[32];
+      std::snprintf(first, sizeof(first), "%g", skins[a]);
+      std::snprintf(second, sizeof(second), "%g", skins[b]);
+      if (std::string_view(first) == second) usage_error("--molten_skins: " + std::string(first) + " is given twice");
+    }
+  }
+}
+
 // 4 n^3 particles must be indexable by the lists' 32-bit indices.
 constexpr long kMaxCells = 1023;
 constexpr long kMaxThreads = 4096;
-// Skins in units of r_o; the list range r_b + skin must stay within half the box.
+// Skins in units of r_o. At a size whose box is too small for r_b + skin,
+// that skin's benchmark ends with an error and the others run.
 constexpr double kMaxSkin = 1.0;
 
 // The CPU that --molten_pin_1thread[=CPU] names; `value` is what follows the
@@ -154,6 +171,7 @@ Options parse_options(int& argc, char** argv) {
       o.step_force = true;
     } else if (starts_with(a, "--molten_skins=")) {
       o.skins = parse_decimal_list("--molten_skins", a + std::strlen("--molten_skins="), kMaxSkin);
+      require_distinct_names(o.skins);
     } else if (starts_with(a, "--molten_skin_warmup=")) {
       o.skin_warmup = parse_number("--molten_skin_warmup", a + std::strlen("--molten_skin_warmup="), 0, 1'000'000'000);
     } else if (std::string_view(a) == "--molten_pin_1thread" || starts_with(a, "--molten_pin_1thread=")) {

@@ -41,8 +41,14 @@ expect 2 "a CPU outside the process's mask" "--molten_pin_1thread=1023: this pro
   "$bench" "${list[@]}" --molten_pin_1thread=1023
 expect 1 "an unknown option still goes to Google Benchmark" "unrecognized command-line flag" \
   "$bench" "${list[@]}" --molten_pin
-expect 0 "the skin study lists one benchmark per skin" '^step_skin/skin:0.30/N:32000/omp:1/' \
+expect 0 "the skin study lists one benchmark per skin" '^step_skin/skin:0.3/N:32000/omp:1/' \
   "$bench" "${list[@]}" --molten_sizes=20 --molten_threads=1 --molten_skins=0.1,0.3
+expect 0 "... the first one too" '^step_skin/skin:0.1/N:32000/omp:1/' \
+  "$bench" "${list[@]}" --molten_sizes=20 --molten_threads=1 --molten_skins=0.1,0.3
+expect 2 "a skin given twice" "--molten_skins: 0.1 is given twice" "$bench" "${list[@]}" --molten_skins=0.1,0.3,0.10
+expect 2 "a skin that is NaN" "--molten_skins: nan is outside" "$bench" "${list[@]}" --molten_skins=nan
+expect 2 "a skin past 1" "--molten_skins: 1.5 is outside" "$bench" "${list[@]}" --molten_skins=1.5
+expect 2 "a skin below the smallest double" "--molten_skins: 1e-400 is outside" "$bench" "${list[@]}" --molten_skins=1e-400
 expect 2 "a skin that is no number" "--molten_skins: '0.1x' is not a decimal number" \
   "$bench" "${list[@]}" --molten_skins=0.1x
 expect 2 "a skin of zero" "--molten_skins: 0 is outside \\(0, 1\\]" "$bench" "${list[@]}" --molten_skins=0.2,0
