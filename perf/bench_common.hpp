@@ -36,6 +36,8 @@ void register_machine_benchmarks(const Options& options);
 // summary script (perf/summarise_results.py) parses them.
 std::string size_tag(int cells);
 std::string thread_tag(int threads);
+// "skin:0.2": the skin study's part (printed as %g; main.cpp refuses two skins that print alike).
+std::string skin_tag(double skin);
 
 // Real time (the OpenMP regions run on other threads), milliseconds, `min_time`
 // seconds (none if 0) unless --benchmark_min_time overrides it, kRepetitions repetitions

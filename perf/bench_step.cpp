@@ -75,21 +75,20 @@ void whole_step(benchmark::State& state, int cells, int threads, bool heat, Prec
 }
 
 // The standard workload's store after `warmup` steps, cached per (cells, warmup).
-const ParticleStore& collapsed_state(int cells, long warmup, const IntegratorSettings& integrator, int threads) {
+const ParticleStore& collapsed_state(int cells, long warmup, int threads) {
   static std::map<std::pair<int, long>, ParticleStore> cache;
   const auto key = std::make_pair(cells, warmup);
   if (const auto it = cache.find(key); it != cache.end()) return it->second;
   const ScopedThreads guard(threads);
   const Workload& w = standard_workload(cells);
-  Simulation sim(w.store, w.box, w.model, integrator, w.neighbours, Path::parallel);
+  Simulation sim(w.store, w.box, w.model, standard_integrator(true, Precision::fp64), w.neighbours, Path::parallel);
   std::fprintf(stderr, "molten_bench: skin study: %ld warm-up steps at N = %zu ...\n", warmup, w.size());
   sim.run(warmup);
   return cache.emplace(key, sim.store()).first->second;
 }
 
 void step_skin(benchmark::State& state, int cells, int threads, double skin, long warmup, int warmup_threads) {
-  const IntegratorSettings integrator = standard_integrator(true, Precision::fp64);
-  const ParticleStore& start = collapsed_state(cells, warmup, integrator, warmup_threads);
+  const ParticleStore& start = collapsed_state(cells, warmup, warmup_threads);
   const ScopedThreads guard(threads);
   const Workload& w = standard_workload(cells);
   NeighbourSettings neighbours = w.neighbours;
@@ -98,7 +97,7 @@ void step_skin(benchmark::State& state, int cells, int threads, double skin, lon
   // here, for this benchmark only.
   std::optional<Simulation> sim;
   try {
-    sim.emplace(start, w.box, w.model, integrator, neighbours, Path::parallel);
+    sim.emplace(start, w.box, w.model, standard_integrator(true, Precision::fp64), neighbours, Path::parallel);
   } catch (const std::invalid_argument& e) {
     state.SkipWithError(e.what());
     return;
@@ -128,9 +127,7 @@ void register_step_benchmarks(const Options& options) {
     }
     for (const double skin : options.skins) {
       for (const int threads : options.threads) {
-        char tag[32];
-        std::snprintf(tag, sizeof(tag), "skin:%g/", skin);
-        const std::string name = "step_skin/" + std::string(tag) + size_tag(cells) + "/" + thread_tag(threads);
+        const std::string name = "step_skin/" + skin_tag(skin) + "/" + size_tag(cells) + "/" + thread_tag(threads);
         auto* b = benchmark::RegisterBenchmark(name.c_str(), step_skin, cells, threads, skin, options.skin_warmup,
                                                options.max_threads);
         configure(b, options, 0.0);

@@ -37,6 +37,11 @@ namespace molten::perf {
 
 std::string size_tag(int cells) { return "N:" + std::to_string(4L * cells * cells * cells); }
 std::string thread_tag(int threads) { return "omp:" + std::to_string(threads); }
+std::string skin_tag(double skin) {
+  char tag[32];
+  std::snprintf(tag, sizeof(tag), "skin:%g", skin);
+  return tag;
+}
 
 void configure(benchmark::internal::Benchmark* b, const Options& options, double min_time) {
   b->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -106,15 +111,13 @@ std::vector<double> parse_decimal_list(std::string_view option, std::string_view
   });
 }
 
-// The skins as the benchmark names print them (%g): two that print alike
-// would give two benchmarks one name.
+// Two skins that print alike would give two benchmarks one name.
 void require_distinct_names(const std::vector<double>& skins) {
   for (std::size_t a = 0; a < skins.size(); ++a) {
     for (std::size_t b = 0; b < a; ++b) {
-      char first[32], second[32];
-      std::snprintf(first, sizeof(first), "%g", skins[a]);
-      std::snprintf(second, sizeof(second), "%g", skins[b]);
-      if (std::string_view(first) == second) usage_error("--molten_skins: " + std::string(first) + " is given twice");
+      if (skin_tag(skins[a]) == skin_tag(skins[b])) {
+        usage_error("--molten_skins: " + skin_tag(skins[a]).substr(5) + " is given twice");
+      }
     }
   }
 }
