@@ -157,6 +157,9 @@ Scratch<T> scratch(std::size_t n) {
 }
 
 constexpr std::size_t kCacheLine = 64;
+// The 27 cells of a stencil, padded so that the scan's test of their boxes
+// runs in whole AVX-512 registers of doubles.
+constexpr int kStencilSlots = 32;
 
 // One thread's rows, appended block after block. Grows without
 // value-initialisation: the scan writes every candidate and keeps the ones in range.
@@ -192,6 +195,9 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
                                 const ParticleId* ids, const Box& box) {
   grid_.build(x, y, z, n, ids, box, range());
   const double range2 = range() * range();
+  // A cell box at least this far is far (the scan): the distances the tiles
+  // keep are below range2 within a few ulps, and 1e-12 lies far above that.
+  const double limit = range2 * (1.0 + 1e-12);
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
   const std::uint32_t* order = grid_.cell_order().data();
@@ -222,6 +228,25 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   std::fill_n(py + n, kScanLanes, 0.0);
   std::fill_n(pz + n, kScanLanes, 0.0);
   std::fill_n(pj + n, kScanLanes, 0u);
+
+  // Each cell's bounding box, from the particles it holds (an empty cell's is
+  // +inf..-inf): a cell whose box is farther from i than the range holds no
+  // neighbour of i, and the scan leaves it out where it ends a range.
+  const std::size_t ncell = grid_.cell_count();
+  const Scratch<double> sbox = scratch<double>(6 * ncell);
+  double* const box_lo[3] = {sbox.get(), sbox.get() + ncell, sbox.get() + 2 * ncell};
+  double* const box_hi[3] = {sbox.get() + 3 * ncell, sbox.get() + 4 * ncell, sbox.get() + 5 * ncell};
+#pragma omp parallel for schedule(static)
+  for (std::size_t c = 0; c < ncell; ++c) {
+    double lo[3] = {inf, inf, inf}, hi[3] = {-inf, -inf, -inf};
+    const std::uint32_t cell = static_cast<std::uint32_t>(c);
+    for (std::size_t k = grid_.cell_start(cell); k < grid_.cell_start(cell + 1); ++k) {
+      lo[0] = std::min(lo[0], px[k]), hi[0] = std::max(hi[0], px[k]);
+      lo[1] = std::min(lo[1], py[k]), hi[1] = std::max(hi[1], py[k]);
+      lo[2] = std::min(lo[2], pz[k]), hi[2] = std::max(hi[2], pz[k]);
+    }
+    for (int a = 0; a < 3; ++a) box_lo[a][c] = lo[a], box_hi[a][c] = hi[a];
+  }
 
   // Row i may need a periodic image before the next build only if i is within
   // the list range of a periodic face, where a neighbour may sit across it.
@@ -261,10 +286,14 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
 #pragma omp parallel
   {
     RowBuffer& rows = buffers[static_cast<std::size_t>(omp_get_thread_num())];
-    // i's candidates as ranges of the cell-ordered arrays: adjacent cells of the
-    // sorted stencil merge into one range (a row of the grid is three cells).
+    // The stencil of i's cell, one slot per cell: its box and where its
+    // particles lie in the cell-ordered arrays. Adjacent cells of the sorted
+    // stencil merge into one range (a row of the grid is three cells): a range
+    // is a set of slots, contiguous in the arrays.
     std::array<std::uint32_t, 27> cells;
-    std::array<std::size_t, 2 * 27> ranges;
+    alignas(kCacheLine) double slot_lo[3][kStencilSlots], slot_hi[3][kStencilSlots];
+    std::array<std::size_t, 27> slot_start, slot_end;
+    std::array<std::uint32_t, 27> range_slots;
     int nranges = 0;
     std::size_t candidates = 0;
     std::uint32_t ranges_cell = UINT32_MAX;
@@ -279,27 +308,54 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
           const int nc = grid_.stencil(c, cells);
           nranges = 0;
           candidates = 0;
-          for (int s = 0; s < nc; ++s) {
-            const std::size_t lo = grid_.cell_start(cells[s]), hi = grid_.cell_start(cells[s] + 1);
-            if (nranges > 0 && ranges[2 * nranges - 1] == lo) {
-              ranges[2 * nranges - 1] = hi;
-            } else {
-              ranges[2 * nranges] = lo;
-              ranges[2 * nranges + 1] = hi;
-              ++nranges;
+          for (int s = 0; s < kStencilSlots; ++s) {
+            for (int a = 0; a < 3; ++a) {
+              slot_lo[a][s] = s < nc ? box_lo[a][cells[s]] : inf;
+              slot_hi[a][s] = s < nc ? box_hi[a][cells[s]] : -inf;
             }
-            candidates += hi - lo;
+          }
+          for (int s = 0; s < nc; ++s) {
+            slot_start[s] = grid_.cell_start(cells[s]);
+            slot_end[s] = grid_.cell_start(cells[s] + 1);
+            if (nranges > 0 && slot_end[s - 1] == slot_start[s]) {
+              range_slots[nranges - 1] |= std::uint32_t{1} << s;
+            } else {
+              range_slots[nranges++] = std::uint32_t{1} << s;
+            }
+            candidates += slot_end[s] - slot_start[s];
           }
           ranges_cell = c;
         }
         const double xi = x[i], yi = y[i], zi = z[i];
-        const bool wrap = (xi < face_lo[0]) | (xi > face_hi[0]) | (yi < face_lo[1]) | (yi > face_hi[1]) |
-                          (zi < face_lo[2]) | (zi > face_hi[2]);
+        const double p[3] = {xi, yi, zi};
+        // inner[a]: i is farther than the range from every periodic face along
+        // a (or a is open), so a neighbour's raw distance along a is its
+        // minimum-image one (the marks above); along the other axes the box
+        // distance is taken as zero. A cell at `limit` or beyond is far.
+        bool inner[3];
+        for (int a = 0; a < 3; ++a) inner[a] = (p[a] >= face_lo[a]) & (p[a] <= face_hi[a]);
+        const bool wrap = !(inner[0] & inner[1] & inner[2]);
+        std::uint32_t far_cells = 0;
+#pragma omp simd reduction(| : far_cells)
+        for (int s = 0; s < kStencilSlots; ++s) {
+          double d2 = 0.0;
+          for (int a = 0; a < 3; ++a) {
+            const double g = std::max(std::max(slot_lo[a][s] - p[a], p[a] - slot_hi[a][s]), 0.0);
+            d2 += inner[a] ? g * g : 0.0;
+          }
+          far_cells |= static_cast<std::uint32_t>(d2 >= limit) << s;
+        }
         std::uint32_t* out = rows.reserve_tail(candidates);
         std::size_t count = 0;
         for (int r = 0; r < nranges; ++r) {
-          for (std::size_t k0 = ranges[2 * r]; k0 < ranges[2 * r + 1]; k0 += kTile) {
-            const std::size_t m = std::min(kTile, ranges[2 * r + 1] - k0);
+          // The range without its far cells at either end: the tiles still
+          // see its candidates in the arrays' order.
+          const std::uint32_t near_cells = range_slots[r] & ~far_cells;
+          if (near_cells == 0) continue;
+          const std::size_t lo = slot_start[std::countr_zero(near_cells)],
+                            hi = slot_end[31 - std::countl_zero(near_cells)];
+          for (std::size_t k0 = lo; k0 < hi; k0 += kTile) {
+            const std::size_t m = std::min(kTile, hi - k0);
             const Tile tile{px + k0, py + k0, pz + k0, pj + k0, m};
             // Only the kept candidates (about one in seven) are visited.
             std::uint64_t kept = wrap ? tile.kept<true>(xi, yi, zi, static_cast<std::uint32_t>(i), range2, L, iL)
