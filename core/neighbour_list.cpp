@@ -13,6 +13,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include "aligned_buffer.hpp"
 #include "streaming_pass.hpp"
 
@@ -90,13 +94,73 @@ namespace {
 // enough to balance clustered systems, large enough that a block's rows fill
 // whole pages of its thread's buffer.
 constexpr std::size_t kBlock = 512;
+// The scan runs over a range in whole passes of this many lanes, masking those
+// past its end: two registers of eight doubles, under AVX-512 and in the
+// portable tile alike (GCC 12's vectorisation factor for it). A range is
+// about 35 candidates (17 once its far cells are left out, on the lattice),
+// and a scalar remainder loop of up to 15 had made the build 1.5 times slower.
+constexpr std::size_t kScanLanes = 16;
+
+// The cell-ordered arrays the scan reads, and the particle it lists.
+struct Candidates {
+  const double *x, *y, *z;
+  const std::uint32_t* j;
+};
+struct Probe {
+  double x, y, z;
+  std::uint32_t i;
+  double range2;
+  const double (&L)[3];
+  const double (&iL)[3];
+};
+
+#if defined(__AVX512F__)
+// Bit t set: candidate k + t (t < 8) is within the range of p. The same
+// operations, in the same order, as the portable Tile::kept below, so both
+// keep the same candidates (the vector operators of GCC's __m512d contract as
+// the scalar expression does). Without Wrap the minimum-image shift is left
+// out, as there.
+template <bool Wrap>
+__mmask8 near8(const Candidates& c, std::size_t k, const Probe& p) {
+  __m512d dx = _mm512_loadu_pd(c.x + k) - _mm512_set1_pd(p.x);
+  __m512d dy = _mm512_loadu_pd(c.y + k) - _mm512_set1_pd(p.y);
+  __m512d dz = _mm512_loadu_pd(c.z + k) - _mm512_set1_pd(p.z);
+  if constexpr (Wrap) {
+    // std::nearbyint, lane by lane. The masked form, since GCC 12's unmasked
+    // one warns of an uninitialised operand in its own header (GCC bug 105593).
+    const auto nearbyint = [](__m512d v) {
+      return _mm512_mask_roundscale_pd(v, 0xff, v, _MM_FROUND_CUR_DIRECTION | _MM_FROUND_NO_EXC);
+    };
+    dx -= _mm512_set1_pd(p.L[0]) * nearbyint(dx * _mm512_set1_pd(p.iL[0]));
+    dy -= _mm512_set1_pd(p.L[1]) * nearbyint(dy * _mm512_set1_pd(p.iL[1]));
+    dz -= _mm512_set1_pd(p.L[2]) * nearbyint(dz * _mm512_set1_pd(p.iL[2]));
+  }
+  return _mm512_cmp_pd_mask(dx * dx + dy * dy + dz * dz, _mm512_set1_pd(p.range2), _CMP_LT_OS);
+}
+
+// Appends the candidates [lo, hi) within the range of p, other than p.i, to
+// out in their order; returns how many. Sixteen at a time: their indices are
+// compressed in a register and stored whole, so up to 16 entries past the
+// count are written (the caller's room). Reads up to 15 candidates past hi,
+// which the arrays' padding holds.
+template <bool Wrap>
+std::size_t scan_range(const Candidates& c, std::size_t lo, std::size_t hi, const Probe& p, std::uint32_t* out) {
+  const __m512i self = _mm512_set1_epi32(static_cast<int>(p.i));
+  std::size_t count = 0;
+  for (std::size_t k = lo; k < hi; k += kScanLanes) {
+    const std::size_t left = hi - k;
+    const auto live = static_cast<__mmask16>(left >= kScanLanes ? 0xffffu : (1u << left) - 1u);
+    const __m512i j = _mm512_loadu_si512(c.j + k);
+    const auto near = static_cast<__mmask16>(near8<Wrap>(c, k, p) | near8<Wrap>(c, k + 8, p) << 8);
+    const __mmask16 keep = live & near & _mm512_cmpneq_epi32_mask(j, self);
+    _mm512_storeu_si512(out + count, _mm512_maskz_compress_epi32(keep, j));
+    count += static_cast<std::size_t>(std::popcount(static_cast<unsigned>(keep)));
+  }
+  return count;
+}
+#else
 // Candidates whose distances are computed in one vectorised pass: one bit each.
 constexpr std::size_t kTile = 64;
-// The pass runs over a whole multiple of this many lanes, masking those past
-// the tile: 16 is the vectorisation factor GCC 12 picks for it under AVX-512
-// (two registers of eight doubles). A tile is a range of about 35 candidates,
-// and its scalar remainder loop of up to 15 had made the build 1.5 times slower.
-constexpr std::size_t kScanLanes = 16;
 static_assert(kTile % kScanLanes == 0);
 
 // m <= kTile consecutive candidates of the cell-ordered arrays.
@@ -105,14 +169,16 @@ struct Tile {
   const std::uint32_t* j;
   std::size_t m;
 
-  // Bit t set: candidate t is within the range of particle i (at xi, yi, zi)
-  // and is not i. Without Wrap the minimum-image shift is left out, for the
-  // rows NeighbourList::wraps() leaves unmarked: the shift is exactly zero
-  // for every candidate such a row could keep, and a candidate across a face
-  // (a stencil that wraps) is farther than the range with or without it.
+  // Bit t set: candidate t is within the range of p and is not p.i. Without
+  // Wrap the minimum-image shift is left out, for the rows
+  // NeighbourList::wraps() leaves unmarked: the shift is exactly zero for
+  // every candidate such a row could keep, and a candidate across a face (a
+  // stencil that wraps) is farther than the range with or without it.
   template <bool Wrap>
-  [[nodiscard]] std::uint64_t kept(double xi, double yi, double zi, std::uint32_t i, double range2,
-                                   const double (&L)[3], const double (&iL)[3]) const {
+  [[nodiscard]] std::uint64_t kept(const Probe& p) const {
+    const double xi = p.x, yi = p.y, zi = p.z, range2 = p.range2;
+    const double(&L)[3] = p.L;
+    const double(&iL)[3] = p.iL;
     const std::size_t lanes = (m + kScanLanes - 1) / kScanLanes * kScanLanes;
     std::uint64_t bits = 0;
 #pragma omp simd reduction(| : bits)
@@ -123,12 +189,28 @@ struct Tile {
         dy -= L[1] * std::nearbyint(dy * iL[1]);
         dz -= L[2] * std::nearbyint(dz * iL[2]);
       }
-      const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (j[t] != i) & (t < m);
+      const bool in_range = (dx * dx + dy * dy + dz * dz < range2) & (j[t] != p.i) & (t < m);
       bits |= static_cast<std::uint64_t>(in_range) << t;
     }
     return bits;
   }
 };
+
+// The portable scan: tiles of kTile candidates, the kept ones visited by their bits.
+template <bool Wrap>
+std::size_t scan_range(const Candidates& c, std::size_t lo, std::size_t hi, const Probe& p, std::uint32_t* out) {
+  std::size_t count = 0;
+  for (std::size_t k0 = lo; k0 < hi; k0 += kTile) {
+    const Tile tile{c.x + k0, c.y + k0, c.z + k0, c.j + k0, std::min(kTile, hi - k0)};
+    // Only the kept candidates are visited (on the lattice, about one in four
+    // once the far cells are left out).
+    for (std::uint64_t kept = tile.kept<Wrap>(p); kept != 0; kept &= kept - 1) {
+      out[count++] = tile.j[std::countr_zero(kept)];
+    }
+  }
+  return count;
+}
+#endif
 
 // Uninitialised memory for one build. From a huge page up it is allocated
 // on transparent huge pages where the kernel offers them: the build's scratch
@@ -162,7 +244,8 @@ constexpr std::size_t kCacheLine = 64;
 constexpr int kStencilSlots = 32;
 
 // One thread's rows, appended block after block. Grows without
-// value-initialisation: the scan writes every candidate and keeps the ones in range.
+// value-initialisation: the scan writes the kept entries only (under AVX-512,
+// whole blocks of 16, the caller's room past them).
 // One cache line each: the threads' buffers sit side by side in a vector, and
 // each writes its size after every row, which on a shared line cost the scan
 // on two threads a third of its speed (docs/performance.md).
@@ -195,8 +278,8 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
                                 const ParticleId* ids, const Box& box) {
   grid_.build(x, y, z, n, ids, box, range());
   const double range2 = range() * range();
-  // A cell box at least this far is far (the scan): the distances the tiles
-  // keep are below range2 within a few ulps, and 1e-12 lies far above that.
+  // A cell box at least this far is far (the scan): the distances the scan
+  // keeps are below range2 within a few ulps, and 1e-12 lies far above that.
   const double limit = range2 * (1.0 + 1e-12);
   const double L[3] = {box.image_length(0), box.image_length(1), box.image_length(2)};
   const double iL[3] = {box.inverse_image_length(0), box.inverse_image_length(1), box.inverse_image_length(2)};
@@ -228,6 +311,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   std::fill_n(py + n, kScanLanes, 0.0);
   std::fill_n(pz + n, kScanLanes, 0.0);
   std::fill_n(pj + n, kScanLanes, 0u);
+  const Candidates cand{px, py, pz, pj};
 
   // Each cell's bounding box, from the particles it holds (an empty cell's is
   // +inf..-inf): a cell whose box is farther from i than the range holds no
@@ -345,23 +429,18 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
           }
           far_cells |= static_cast<std::uint32_t>(d2 >= limit) << s;
         }
-        std::uint32_t* out = rows.reserve_tail(candidates);
+        const Probe probe{xi, yi, zi, static_cast<std::uint32_t>(i), range2, L, iL};
+        std::uint32_t* out = rows.reserve_tail(candidates + kScanLanes);  // the AVX-512 scan's whole stores
         std::size_t count = 0;
         for (int r = 0; r < nranges; ++r) {
-          // The range without its far cells at either end: the tiles still
-          // see its candidates in the arrays' order.
+          // The range without its far cells at either end: the scan still
+          // sees its candidates in the arrays' order.
           const std::uint32_t near_cells = range_slots[r] & ~far_cells;
           if (near_cells == 0) continue;
           const std::size_t lo = slot_start[std::countr_zero(near_cells)],
                             hi = slot_end[31 - std::countl_zero(near_cells)];
-          for (std::size_t k0 = lo; k0 < hi; k0 += kTile) {
-            const std::size_t m = std::min(kTile, hi - k0);
-            const Tile tile{px + k0, py + k0, pz + k0, pj + k0, m};
-            // Only the kept candidates (about one in seven) are visited.
-            std::uint64_t kept = wrap ? tile.kept<true>(xi, yi, zi, static_cast<std::uint32_t>(i), range2, L, iL)
-                                      : tile.kept<false>(xi, yi, zi, static_cast<std::uint32_t>(i), range2, L, iL);
-            for (; kept != 0; kept &= kept - 1) out[count++] = tile.j[std::countr_zero(kept)];
-          }
+          count += wrap ? scan_range<true>(cand, lo, hi, probe, out + count)
+                        : scan_range<false>(cand, lo, hi, probe, out + count);
         }
         rows.advance(count);
         offsets_[i + 1] = count;
