@@ -119,9 +119,10 @@ struct Probe {
 // operations, in the same order, as the portable Tile::kept below, so both
 // keep the same candidates (the vector operators of GCC's __m512d contract as
 // the scalar expression does). Without Wrap the minimum-image shift is left
-// out, as there.
+// out, as there. Always inlined: GCC 12 kept the Wrap form out of line, a
+// call per eight candidates (12 % of the build's samples).
 template <bool Wrap>
-__mmask8 near8(const Candidates& c, std::size_t k, const Probe& p) {
+[[gnu::always_inline]] inline __mmask8 near8(const Candidates& c, std::size_t k, const Probe& p) {
   __m512d dx = _mm512_loadu_pd(c.x + k) - _mm512_set1_pd(p.x);
   __m512d dy = _mm512_loadu_pd(c.y + k) - _mm512_set1_pd(p.y);
   __m512d dz = _mm512_loadu_pd(c.z + k) - _mm512_set1_pd(p.z);
