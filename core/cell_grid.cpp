@@ -84,9 +84,9 @@ int CellGrid::stencil(std::uint32_t c, std::array<std::uint32_t, 27>& out) const
   const int cz = static_cast<int>(c / (static_cast<std::size_t>(dims_[0]) * dims_[1]));
   const int centre[3] = {cx, cy, cz};
   int count = 0;
-  // A cell away from the grid's faces: no wrap, no duplicate, and the loop
-  // order below is ascending already. Most cells, and no sort (the sort was
-  // 8 % of a list build).
+  // A cell away from the grid's faces (so at least 3 cells along each axis):
+  // no wrap, no duplicate, and the loop order below is ascending already.
+  // Most cells of a large grid, and no sort (the sort was 8 % of a list build).
   if (cx >= 1 && cx + 1 < dims_[0] && cy >= 1 && cy + 1 < dims_[1] && cz >= 1 && cz + 1 < dims_[2]) {
     const std::size_t row = static_cast<std::size_t>(dims_[0]), plane = row * static_cast<std::size_t>(dims_[1]);
     for (int dz = -1; dz <= 1; ++dz) {
