@@ -124,12 +124,16 @@ check "nothing is written for a scene that does not fit" test ! -e "$work/huge"
 
 # Signals: SIGTERM or SIGINT ends the current step, checkpoints it, flushes the
 # thermo table and exits 5; resuming from that checkpoint continues bitwise.
+# The bar at --scale 3 (about 1 s for 400 steps here): at scale 1 the run took
+# 0.07 s and sometimes ended within the 0.05 s poll before its signal came.
 steps=400
-expect 0 "an uninterrupted run" "$molten" run "$bar" --steps $steps --out "$work/whole" --checkpoint-every 0 --quiet
+grow=(--scale 3)
+expect 0 "an uninterrupted run" "$molten" run "$bar" "${grow[@]}" --steps $steps --out "$work/whole" --checkpoint-every 0 --quiet
 stop_run() {  # stop_run SIGNAL DIR: starts a run, signals it once its first periodic checkpoint exists
   local sig=$1 dir=$2
   set -m  # own process group: a background job of a script otherwise starts with SIGINT ignored
-  "$molten" run "$bar" --steps $steps --out "$dir" --checkpoint-every 50 --thermo-every 7 --quiet >"$work/out" 2>"$work/err" &
+  "$molten" run "$bar" "${grow[@]}" --steps $steps --out "$dir" --checkpoint-every 50 --thermo-every 7 --quiet \
+    >"$work/out" 2>"$work/err" &
   local pid=$!
   set +m
   for _ in $(seq 300); do [ -e "$dir/checkpoints/step-000000050.ckpt" ] && break; sleep 0.05; done
@@ -147,7 +151,7 @@ for sig in TERM INT; do
   check "SIG$sig stopped before the end (step $at)" test "$at" -lt $steps
   check "SIG$sig: the thermo table ends at the checkpointed step" \
     test "$(tail -n 1 "$dir/thermo.csv" | cut -d, -f1)" = "$at"
-  expect 0 "SIG$sig: resume from the stop's checkpoint" "$molten" run "$bar" --steps $steps --out "$dir" \
+  expect 0 "SIG$sig: resume from the stop's checkpoint" "$molten" run "$bar" "${grow[@]}" --steps $steps --out "$dir" \
     --resume "$dir/checkpoints/$last" --checkpoint-every 0 --quiet
   check "SIG$sig: the resumed run ends bitwise where the uninterrupted one did" \
     cmp -s "$work/whole/checkpoints/step-000000400.ckpt" "$dir/checkpoints/step-000000400.ckpt"
