@@ -6,10 +6,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
 #include <unordered_map>
 
 #include "core/random.hpp"
 #include "core/simulation.hpp"
+#include "core/stability.hpp"
 #include "kernels/dispatch.hpp"
 #include "kernels/reference/pair_kernel.hpp"
 #include "systems.hpp"
@@ -180,6 +185,111 @@ TEST(ExtendedPhysics, APlainSceneRunsNoExtendedCode) {
   const KernelFeatures force_only = select_features(v[3].model, {true, false, false}, false, true);
   EXPECT_EQ(force_only.heat_weight, HeatWeight::full);
   EXPECT_EQ(force_only.conduction, Conduction::uniform);
+}
+
+// The stability bounds as a plain loop over each listed pair, written from
+// core/stability.hpp's definitions, to check the estimate's vectorised rows.
+StabilityEstimate plain_estimate(const ParticleStore& s, const Box& box, const PairModel& model,
+                                 const NeighbourList& list) {
+  const pair::Constants c = pair::Constants::from(model);
+  const pair::MixingTable table = pair::MixingTable::from(model);
+  const Material& p = model.material;
+  const double m = p.m, n = p.n;
+  const auto c_of = [&](std::size_t i) {
+    return 1.0 / ((s.has_specific_heat() ? s.specific_heat[i] : p.specific_heat) * s.mass[i]);
+  };
+  double omega2 = 0.0, lambda = 0.0, diagonal = 0.0, r2_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    double mech = 0.0, heat = 0.0, rate = 0.0;
+    for (std::uint32_t k = 0; k < list.count(i); ++k) {
+      const std::uint32_t j = list.neighbour(i, k);
+      const Vec3 d = box.minimum_image(s.position(j) - s.position(i));
+      const double r2 = d.squaredNorm(), r = std::sqrt(r2);
+      const pair::PairCoefficients pc =
+          pair::coefficients_for(model.mixed_pairs(), c, table, s.material[i], s.material[j], s.psi[i], s.psi[j]);
+      const pair::Geometry& g = pc.geometry;
+      if (!(r2 < g.cutoff2)) continue;
+      r2_min = std::min(r2_min, r2);
+      const double sr = g.r_o / r, sm = std::pow(sr, m), sn = std::pow(sr, n);
+      const double phi = (m * sn - n * sm) / (n - m);
+      const double d1 = m * n * (sm - sn) / ((n - m) * r);
+      const double d2 = m * n * ((n + 1) * sn - (m + 1) * sm) / ((n - m) * r2);
+      double w = 1.0, dw = 0.0, ddw = 0.0;
+      if (p.weight == WeightKind::cubic) {
+        const double width = 1.0 / g.inv_width, t = std::clamp((r - g.r_a) / width, 0.0, 1.0);
+        w = 2.0 * t * t * t - 3.0 * t * t + 1.0;
+        dw = 6.0 * t * (t - 1.0) / width;
+        if (r > g.r_a * (1.0 - 1e-9) && t < 1.0) ddw = (12.0 * t - 6.0) / (width * width);
+      }
+      const double e = (pc.two_h_e_o - s.psi[i] - s.psi[j]) * pc.inv_2h;
+      const double kappa = std::abs(e) * (std::abs(ddw * phi + 2.0 * dw * d1 + w * d2) + std::abs(dw * phi + w * d1) / r);
+      mech += kappa * (1.0 / s.mass[i] + 1.0 / std::sqrt(s.mass[i] * s.mass[j]));
+      const double norm = model.heat_scaling == HeatScaling::symmetric
+                              ? 2.0 / (s.n_neighbours[i] + s.n_neighbours[j])
+                              : 1.0 / s.n_neighbours[i];
+      double k_ij = p.conductivity, k_upper = p.conductivity;
+      if (p.conductivity_tensor) {
+        k_ij = p.conductivity_tensor->along(d[0], d[1], d[2]) / r2;
+        k_upper = p.conductivity_tensor->bound();
+      } else if (s.has_conductivity()) {
+        k_ij = k_upper = 2.0 * s.conductivity[i] * s.conductivity[j] / (s.conductivity[i] + s.conductivity[j]);
+      }
+      const double a = c.geometric_factor * (model.heat_weight == HeatWeight::smooth ? w : 1.0) * norm / r2;
+      heat += a * k_upper * (c_of(i) + c_of(j));
+      rate += a * k_ij;
+    }
+    omega2 = std::max(omega2, mech);
+    lambda = std::max(lambda, heat);
+    diagonal = std::max(diagonal, c_of(i) * rate);
+  }
+  return {2.0 / std::sqrt(omega2), 2.0 / lambda, 2.0 / diagonal, std::sqrt(r2_min)};
+}
+
+TEST(ExtendedPhysics, StabilityEstimateMatchesAPlainSumOverPairs) {
+  // Every reachable instantiation of the estimate's rows: m = 2, n = 4 or
+  // general exponents, one material or mixed pairs, uniform, per-particle or
+  // tensor k (a tensor needs one material);
+  // with unequal masses, the seed, dimension and symmetric norms, and the smooth
+  // heat weight. Agreement to 1e-12 relative: the same sums in another order
+  // and with divisions where the rows multiply by reciprocals.
+  std::vector<Variant> all = variants();
+  PairModel symmetric;
+  symmetric.heat_scaling = HeatScaling::symmetric;
+  all.push_back({"symmetric norm", symmetric});
+  PairModel general;
+  general.material.m = 6;
+  general.material.n = 12;
+  all.push_back({"m = 6, n = 12", general});
+  PairModel general_tensor = general;
+  general_tensor.material.conductivity_tensor = ConductivityTensor{3.0, 1.0, 2.0, 0.5, 0.0, 0.2};
+  all.push_back({"m = 6, n = 12, tensor", general_tensor});
+  Variant two_k = variants()[0];
+  two_k.random_k = true;
+  two_k.name = "two materials, per-particle k";
+  all.push_back(two_k);
+  Variant general_k{"m = 6, n = 12, per-particle k", general, true};
+  all.push_back(general_k);
+
+  for (const bool periodic : {true, false}) {
+    const System system = testing::fcc_system(6, periodic, 1.5, 0.08);
+    for (const Variant& v : all) {
+      SCOPED_TRACE(std::string(v.name) + (periodic ? ", periodic" : ", open"));
+      ParticleStore store = with_materials(system.store, v.model, v.random_k);
+      Random rng(5);
+      for (std::size_t i = 0; i < store.size(); ++i) store.mass[i] = rng.uniform(0.5, 2.0);
+      NeighbourList list(v.model.cutoff(), {0.2, 0});
+      list.build(store, system.box);
+      const ParallelPairKernel kernel(v.model);
+      kernel(select_features(v.model, {true, true, false}, false, store.has_conductivity()), system.box, list, store);
+      const StabilityEstimate got = estimate_stability(store, system.box, v.model, list);
+      const StabilityEstimate want = plain_estimate(store, system.box, v.model, list);
+      ASSERT_TRUE(std::isfinite(want.dt_mechanics) && std::isfinite(want.dt_heat) && std::isfinite(want.dt_heat_diverges));
+      EXPECT_NEAR(got.dt_mechanics / want.dt_mechanics, 1.0, 1e-12);
+      EXPECT_NEAR(got.dt_heat / want.dt_heat, 1.0, 1e-12);
+      EXPECT_NEAR(got.dt_heat_diverges / want.dt_heat_diverges, 1.0, 1e-12);
+      EXPECT_EQ(got.r_min, want.r_min);
+    }
+  }
 }
 
 TEST(ExtendedPhysics, TwoMaterialTrajectoryMatchesReference) {
