@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "kernels/features.hpp"
@@ -27,8 +28,8 @@ struct RowBounds {
 
 // The columns and constants every row reads. c = 1 / (sigma m) and 1 / sqrt(m)
 // are per particle, computed once, so that a pair takes one square root and
-// two divisions (1 / r, and the symmetric norm's, computed whatever the norm)
-// where it took two and nine.
+// two divisions (1 / r, and the symmetric norm's, computed whatever the norm;
+// three with per-particle k's harmonic mean) where it took two and about ten.
 struct StabilityInputs {
   const double *x, *y, *z, *psi, *n_nb, *k_col, *inv_sqrt_m, *c_col;
   const std::int32_t* material;
@@ -162,6 +163,7 @@ StabilityEstimate estimate_stability(const ParticleStore& s, const Box& box, con
   const Conduction conduction = conduction_for(model, s.has_conductivity());
   const Material& p = model.material;
   const std::size_t n = s.size();
+  if (list.size() != n) throw std::logic_error("stability estimate: neighbour list is out of date");
 
   std::vector<double> inv_sqrt_m(n), c_col(n);
 #pragma omp parallel for schedule(static)

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 
 #include "core/random.hpp"
@@ -246,35 +248,49 @@ StabilityEstimate plain_estimate(const ParticleStore& s, const Box& box, const P
 }
 
 TEST(ExtendedPhysics, StabilityEstimateMatchesAPlainSumOverPairs) {
-  // Every reachable instantiation of the estimate's rows: m = 2, n = 4 or
-  // general exponents, one material or mixed pairs, uniform, per-particle or
-  // tensor k (a tensor needs one material);
-  // with unequal masses, the seed, dimension and symmetric norms, and the smooth
-  // heat weight. Agreement to 1e-12 relative: the same sums in another order
-  // and with divisions where the rows multiply by reciprocals.
+  // Every instantiation of the estimate's rows: m = 2, n = 4 or general
+  // exponents; one material, or mixed pairs (two materials, or one with
+  // thermal expansion); uniform, per-particle or tensor k (two materials
+  // always carry the k column, so their pairs run per-particle k). Also the
+  // plain cutoff without the weight, unequal masses, the seed, dimension and
+  // symmetric norms and the smooth heat weight. The bounds agree to 1e-12
+  // relative (the same sums in another order, with divisions where the rows
+  // multiply by reciprocals) and r_min to 1e-15 (r^2 is rounded differently).
+  const ConductivityTensor tensor{3.0, 1.0, 2.0, 0.5, 0.0, 0.2};
   std::vector<Variant> all = variants();
   PairModel symmetric;
   symmetric.heat_scaling = HeatScaling::symmetric;
   all.push_back({"symmetric norm", symmetric});
+  PairModel plain_cutoff;
+  plain_cutoff.material.weight = WeightKind::none;
+  all.push_back({"no weight, sharp cutoff", plain_cutoff});
   PairModel general;
   general.material.m = 6;
   general.material.n = 12;
   all.push_back({"m = 6, n = 12", general});
   PairModel general_tensor = general;
-  general_tensor.material.conductivity_tensor = ConductivityTensor{3.0, 1.0, 2.0, 0.5, 0.0, 0.2};
+  general_tensor.material.conductivity_tensor = tensor;
   all.push_back({"m = 6, n = 12, tensor", general_tensor});
-  Variant two_k = variants()[0];
-  two_k.random_k = true;
-  two_k.name = "two materials, per-particle k";
-  all.push_back(two_k);
-  Variant general_k{"m = 6, n = 12, per-particle k", general, true};
-  all.push_back(general_k);
+  all.push_back({"m = 6, n = 12, per-particle k", general, true});
+  PairModel expanding_tensor;
+  expanding_tensor.material.expansion = 0.02;
+  expanding_tensor.material.conductivity_tensor = tensor;
+  all.push_back({"expansion, tensor", expanding_tensor});
+  PairModel general_expanding = general;
+  general_expanding.material.expansion = 0.02;
+  all.push_back({"m = 6, n = 12, expansion", general_expanding});
+  PairModel general_expanding_tensor = general_expanding;
+  general_expanding_tensor.material.conductivity_tensor = tensor;
+  all.push_back({"m = 6, n = 12, expansion, tensor", general_expanding_tensor});
 
+  std::set<std::tuple<bool, bool, Conduction>> paths;  // (m = 2 and n = 4, mixed pairs, conduction)
   for (const bool periodic : {true, false}) {
     const System system = testing::fcc_system(6, periodic, 1.5, 0.08);
     for (const Variant& v : all) {
       SCOPED_TRACE(std::string(v.name) + (periodic ? ", periodic" : ", open"));
       ParticleStore store = with_materials(system.store, v.model, v.random_k);
+      const Material& p = v.model.material;
+      paths.insert({p.m == 2 && p.n == 4, v.model.mixed_pairs(), conduction_for(v.model, store.has_conductivity())});
       Random rng(5);
       for (std::size_t i = 0; i < store.size(); ++i) store.mass[i] = rng.uniform(0.5, 2.0);
       NeighbourList list(v.model.cutoff(), {0.2, 0});
@@ -287,9 +303,10 @@ TEST(ExtendedPhysics, StabilityEstimateMatchesAPlainSumOverPairs) {
       EXPECT_NEAR(got.dt_mechanics / want.dt_mechanics, 1.0, 1e-12);
       EXPECT_NEAR(got.dt_heat / want.dt_heat, 1.0, 1e-12);
       EXPECT_NEAR(got.dt_heat_diverges / want.dt_heat_diverges, 1.0, 1e-12);
-      EXPECT_EQ(got.r_min, want.r_min);
+      EXPECT_NEAR(got.r_min / want.r_min, 1.0, 1e-15);
     }
   }
+  EXPECT_EQ(paths.size(), 12u);  // 2 exponent paths x one or mixed x 3 conductions
 }
 
 TEST(ExtendedPhysics, TwoMaterialTrajectoryMatchesReference) {
