@@ -26,11 +26,12 @@ struct Options {
 };
 
 // Registers each file's benchmarks (bench_neighbours.cpp, bench_kernels.cpp,
-// bench_step.cpp, bench_stability.cpp, bench_machine.cpp).
+// bench_step.cpp, bench_stability.cpp, bench_cluster_pairs.cpp, bench_machine.cpp).
 void register_neighbour_benchmarks(const Options& options);
 void register_kernel_benchmarks(const Options& options);
 void register_step_benchmarks(const Options& options);
 void register_stability_benchmarks(const Options& options);
+void register_cluster_benchmarks(const Options& options);
 void register_machine_benchmarks(const Options& options);
 
 // "N:32000/omp:2": the size and thread parts of every benchmark name; the

@@ -221,6 +221,7 @@ int main(int argc, char** argv) {
   register_kernel_benchmarks(options);
   register_step_benchmarks(options);
   register_stability_benchmarks(options);
+  register_cluster_benchmarks(options);
   register_machine_benchmarks(options);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

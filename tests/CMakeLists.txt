@@ -28,6 +28,10 @@ molten_add_test(test_extremes SOURCES test_extremes.cpp THREADS 1 2)
 molten_add_test(test_precision SOURCES test_precision.cpp THREADS 1 2)
 molten_add_test(test_presets SOURCES test_presets.cpp)
 molten_add_test(test_stability_extremes SOURCES test_stability_extremes.cpp THREADS 1 2)
+# The cluster-pair study of perf/ (docs/performance.md), against the reference.
+molten_add_test(test_cluster_study
+  SOURCES test_cluster_study.cpp ${PROJECT_SOURCE_DIR}/perf/cluster_pairs.cpp ${PROJECT_SOURCE_DIR}/perf/workload.cpp
+  THREADS 1 2)
 # One thread: 108 particles are too few to share; on the loaded 2-core machine
 # two threads spun at the barriers of the 1e5 small steps for 67 s of CPU, against 1.4 s.
 molten_add_test(test_nve_drift SOURCES test_nve_drift.cpp THREADS 1)
