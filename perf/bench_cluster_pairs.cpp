@@ -6,6 +6,7 @@
 //   cluster_study/kernel_only/...     cluster_pair_kernel alone, on columns packed once
 // ns_per_useful_pair counts the pairs inside the cutoff (the same count as
 // kernel_parallel's); pair_slots_per_particle the pairs the kernel computes;
+// clusters_wrapping the share of rows that take the minimum image;
 // max_rel_*_diff compares its results with the production kernel's.
 
 #include <benchmark/benchmark.h>
@@ -69,6 +70,9 @@ void cluster_kernel(benchmark::State& state, int cells, int threads, bool pack) 
   state.counters["particle_cluster_slots_per_particle"] = particle_cluster_slots(l, w.box, list_radius(w)) / n;
   state.counters["list_bytes_per_particle"] = static_cast<double>(l.list_bytes()) / n;
   state.counters["fillers"] = static_cast<double>(l.slots()) - n;
+  // Clusters whose rows take the minimum image (within the list radius of a face).
+  state.counters["clusters_wrapping"] =
+      static_cast<double>(std::count(l.wraps.begin(), l.wraps.end(), 1)) / static_cast<double>(l.clusters);
   state.counters["max_rel_force_diff"] = fmax > 0.0 ? df / fmax : df;
   state.counters["max_rel_heat_diff"] = hmax > 0.0 ? dh / hmax : dh;
   state.counters["max_n_diff"] = dn;

@@ -5,7 +5,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <type_traits>
 
 #include "kernels/simd/vec.hpp"
 
@@ -15,8 +14,6 @@ std::size_t ClusterPairList::list_bytes() const {
   return particle_of_slot.capacity() * sizeof(std::uint32_t) + offsets.capacity() * sizeof(std::uint32_t) +
          j_clusters.capacity() * sizeof(std::uint32_t) + wraps.capacity();
 }
-
-std::size_t ClusterPairList::column_bytes() const { return 10 * slots() * sizeof(double); }
 
 namespace {
 
@@ -37,7 +34,12 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
   const Vec3 lo = box.lo(), len = box.lengths();
   // Columns about one cluster's edge wide: kClusterSize particles per cube of that edge.
   const double edge = std::cbrt(kClusterSize * len.prod() / static_cast<double>(n));
-  const int cols[2] = {std::max(1, static_cast<int>(len[0] / edge)), std::max(1, static_cast<int>(len[1] / edge))};
+  // Columns a little wider than the edge: on the FCC block, columns exactly
+  // one edge wide have their borders on lattice planes, whose jittered
+  // particles then fall either side, and the clusters' boxes grow (218 pairs
+  // per particle at 32k, against 158 with columns 1.05 edges wide).
+  const double target = 1.05 * edge;
+  const int cols[2] = {std::max(1, static_cast<int>(len[0] / target)), std::max(1, static_cast<int>(len[1] / target))};
   const double width[2] = {len[0] / cols[0], len[1] / cols[1]};
   const int reach[2] = {static_cast<int>(std::ceil(list_radius / width[0])),
                         static_cast<int>(std::ceil(list_radius / width[1]))};
@@ -45,15 +47,17 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
     throw std::invalid_argument("cluster study: the box holds too few columns for the list radius");
   }
 
-  // Positions wrapped into the box, each particle's column, counting sort by column, then z within.
-  std::vector<double> w[3];
-  for (auto& c : w) c.resize(n);
-  const double* col_x[3] = {s.x.data(), s.y.data(), s.z.data()};
+  // Each particle's column, a counting sort by column, then z within.
+  const double* w[3] = {s.x.data(), s.y.data(), s.z.data()};
   std::vector<std::uint32_t> column(n);
   const std::size_t columns = static_cast<std::size_t>(cols[0]) * cols[1];
   std::vector<std::uint32_t> start(columns + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
-    for (int a = 0; a < 3; ++a) w[a][i] = box.wrap(col_x[a][i], a);
+    for (int a = 0; a < 3; ++a) {
+      if (!(w[a][i] >= lo[a] && w[a][i] <= lo[a] + len[a])) {
+        throw std::invalid_argument("cluster study: every position must lie in the box, as after a list build");
+      }
+    }
     const int cx = std::min(cols[0] - 1, static_cast<int>((w[0][i] - lo[0]) / width[0]));
     const int cy = std::min(cols[1] - 1, static_cast<int>((w[1][i] - lo[1]) / width[1]));
     column[i] = static_cast<std::uint32_t>(cx * cols[1] + cy);
@@ -110,10 +114,11 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
       for (std::uint32_t ci = first_cluster[c]; ci < first_cluster[c + 1]; ++ci) {
         const Bounds& bi = bounds[ci];
         row.clear();
-        // Near a face (within the list radius and the skin's drift) the pairs may cross it.
+        // The kernel runs on the positions clustered, all in the box, so only a
+        // cluster within the list radius of a face has pairs across it.
         for (int a = 0; a < 3; ++a) {
-          const double margin = 2.0 * list_radius;
-          if (bi.centre[a] - bi.half[a] - margin < lo[a] || bi.centre[a] + bi.half[a] + margin > lo[a] + len[a]) {
+          if (bi.centre[a] - bi.half[a] - list_radius < lo[a] ||
+              bi.centre[a] + bi.half[a] + list_radius > lo[a] + len[a]) {
             l.wraps[ci] = 1;
           }
         }
@@ -139,6 +144,7 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
     }
   }
   std::partial_sum(l.offsets.begin(), l.offsets.end(), l.offsets.begin());
+  l.j_clusters.shrink_to_fit();
 
   for (AlignedBuffer<double>* b : {&l.x, &l.y, &l.z, &l.psi, &l.theta, &l.fx, &l.fy, &l.fz, &l.heat_rate,
                                    &l.n_neighbours}) {

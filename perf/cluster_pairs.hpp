@@ -64,13 +64,14 @@ struct ClusterPairList {
   // Bytes of the list proper (the slot map, offsets, entries and flags),
   // without the packed columns, which an engine sorted in cluster order would not copy.
   [[nodiscard]] std::size_t list_bytes() const;
-  // Bytes of the packed columns (ten doubles per slot).
-  [[nodiscard]] std::size_t column_bytes() const;
 };
 
 // Clusters the store's particles and lists the cluster pairs within
-// `list_radius` (the cutoff plus the skin). Throws std::invalid_argument for
-// a box not periodic on every axis or too small for the minimum image.
+// `list_radius` (the cutoff plus the skin). The positions must lie in the box
+// (as after a NeighbourList build), and the kernel must run on them: a
+// snapshot, with no drift between build and kernel. Throws
+// std::invalid_argument otherwise, for a box not periodic on every axis, or
+// for one too small for the minimum image or with too few columns for the radius.
 ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, double list_radius);
 
 // Copies x, y, z, psi and theta (which the caller has filled) into the list's cluster order.
@@ -83,7 +84,8 @@ void cluster_pair_kernel(const pair::Constants& c, const Box& box, ClusterPairLi
 // Pairs a kernel of one particle against clusters would compute, had each
 // particle listed only the clusters whose box is within `list_radius` of
 // itself (kClusterSize per such cluster): the slots the 1 x 4 variant of the
-// scheme would still pay for. Reads the packed positions.
+// scheme would still pay for. Reads the packed positions (call pack_clusters
+// first), from which it takes the clusters' boxes again.
 double particle_cluster_slots(const ClusterPairList& list, const Box& box, double list_radius);
 
 // Writes the kernel's outputs back to the store's fx, fy, fz, heat_rate and n_neighbours.

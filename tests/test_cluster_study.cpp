@@ -21,10 +21,11 @@
 namespace molten {
 namespace {
 
-// The standard workload at 864 particles: 6 FCC cells per side, the fewest
-// whose box holds the columns the list radius needs.
-perf::Workload small_workload() {
-  perf::Workload w = perf::make_workload(6);
+// The standard workload at 4,000 particles (10 FCC cells per side): large
+// enough that some clusters lie farther than the list radius from every face,
+// so the kernel runs both its rows, with and without the minimum image.
+perf::Workload small_workload(int cells = 10) {
+  perf::Workload w = perf::make_workload(cells);
   update_temperatures(w.model, w.store);
   return w;
 }
@@ -58,6 +59,9 @@ TEST(ClusterStudy, MatchesTheReferenceKernel) {
   ParticleStore expected = w.store;
   reference::pair_kernel(w.model, w.box, expected);
   perf::ClusterPairList l = perf::build_cluster_pairs(w.store, w.box, list_radius(w));
+  const auto wrapping = std::count(l.wraps.begin(), l.wraps.end(), 1);
+  EXPECT_GT(wrapping, 0);
+  EXPECT_LT(wrapping, static_cast<long>(l.clusters));
   run_cluster_kernel(w, l);
   double useful = 0.0;
   for (std::size_t i = 0; i < w.size(); ++i) {
@@ -91,10 +95,15 @@ TEST(ClusterStudy, SameBitsOnOneThreadAndOnMany) {
   }
 }
 
-TEST(ClusterStudy, RefusesABoxOpenOnOneAxis) {
+TEST(ClusterStudy, RefusesWhatItIsNotBuiltFor) {
   perf::Workload w = small_workload();
   const Box open(w.box.lo(), w.box.hi(), {true, true, false});
   EXPECT_THROW(perf::build_cluster_pairs(w.store, open, list_radius(w)), std::invalid_argument);
+  // 4 cells: 4 columns per axis, where the list radius reaches 2 on either side.
+  perf::Workload narrow = small_workload(4);
+  EXPECT_THROW(perf::build_cluster_pairs(narrow.store, narrow.box, list_radius(narrow)), std::invalid_argument);
+  w.store.x[7] = w.box.hi()[0] + 0.1;
+  EXPECT_THROW(perf::build_cluster_pairs(w.store, w.box, list_radius(w)), std::invalid_argument);
 }
 
 }  // namespace
