@@ -41,42 +41,76 @@ TEST(Simd, FirstLanesAndSelectMaskTheTail) {
   }
 }
 
-// The largest scaled difference between the pair terms at R = Vec and at R =
-// double, over random pairs across the weight's range and both depth signs.
-template <Exponents E, WeightKind W, Validity V_>
+// The largest scaled difference between the pair terms at R = Vec (L lanes of
+// S) and at R = S, over random pairs across the weight's range and both depth signs.
+template <typename Vec, typename S, int L, Exponents E, WeightKind W, Validity V_>
 double worst_lane_error(const PairModel& model) {
   const pair::Constants c = pair::Constants::from(model);
-  const pair::ConstantsIn<V> cv = c.as<V>();
+  const pair::ConstantsIn<Vec> cv = c.as<Vec>();
+  const pair::ConstantsIn<S> cs = c.as<S>();
   Random random(11);
   double worst = 0.0;
   for (int trial = 0; trial < 2000; ++trial) {
-    V r2, e;
-    for (int l = 0; l < 4; ++l) {
+    Vec r2, e;
+    for (int l = 0; l < L; ++l) {
       const double r = 0.7 + 1.1 * random.uniform();
-      r2.v[l] = r * r;
-      e.v[l] = -0.5 + 2.0 * random.uniform();
+      r2.v[l] = static_cast<S>(r * r);
+      e.v[l] = static_cast<S>(-0.5 + 2.0 * random.uniform());
     }
-    const pair::PairTermsIn<V> t = pair::thermoelastic_terms<E, W, V_>(r2, e, cv.geometry, cv);
-    for (int l = 0; l < 4; ++l) {
-      const pair::PairTerms s = pair::thermoelastic_terms<E, W, V_>(r2.v[l], e.v[l], c.geometry, c);
+    const pair::PairTermsIn<Vec> t = pair::thermoelastic_terms<E, W, V_>(r2, e, cv.geometry, cv);
+    for (int l = 0; l < L; ++l) {
+      const pair::PairTermsIn<S> s = pair::thermoelastic_terms<E, W, V_>(r2.v[l], e.v[l], cs.geometry, cs);
       worst = std::max({worst, scaled_error(t.force_over_r.v[l], s.force_over_r), scaled_error(t.energy.v[l], s.energy)});
     }
   }
   return worst;
 }
 
-TEST(Simd, PairTermsInFourLanesMatchTheScalarFormulas) {
-  // The hand-vectorised kernel's arithmetic against the reference's, pair by
-  // pair: the same operations in the same order, so equal to rounding (FMA
-  // contraction may differ).
-  EXPECT_LT((worst_lane_error<Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 1e-13);
-  EXPECT_LT((worst_lane_error<Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})), 1e-13);
+// m = 6, n = 12 without the weight: the general exponents' path.
+PairModel general_model() {
   PairModel general;
   general.material.m = 6;
   general.material.n = 12;
   general.material.weight = WeightKind::none;
   general.material.r_c = 1.8;
-  EXPECT_LT((worst_lane_error<Exponents::general, WeightKind::none, Validity::error>(general)), 1e-13);
+  return general;
+}
+
+TEST(Simd, PairTermsInFourLanesMatchTheScalarFormulas) {
+  // The hand-vectorised kernel's arithmetic against the reference's, pair by
+  // pair: the same operations in the same order, so equal to rounding (FMA
+  // contraction may differ).
+  EXPECT_LT((worst_lane_error<V, double, 4, Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 1e-13);
+  EXPECT_LT((worst_lane_error<V, double, 4, Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})), 1e-13);
+  EXPECT_LT((worst_lane_error<V, double, 4, Exponents::general, WeightKind::none, Validity::error>(general_model())),
+            1e-13);
+}
+
+TEST(Simd, NarrowRoundsEachLaneOnceAndWidenIsExact) {
+  const V lo(V::RawVec{1.0 / 3.0, -2.5e-9, 1e30, 0.1}), hi(V::RawVec{7.0, -1.0 / 7.0, 3.0e-40, 12345.678});
+  const simd::Vec8f f = simd::narrow(lo, hi);
+  for (int l = 0; l < 4; ++l) {
+    EXPECT_EQ(f.v[l], static_cast<float>(lo.v[l])) << "lane " << l;
+    EXPECT_EQ(f.v[l + 4], static_cast<float>(hi.v[l])) << "lane " << l + 4;
+  }
+  V back_lo, back_hi;
+  simd::widen(f, back_lo, back_hi);
+  for (int l = 0; l < 4; ++l) {
+    EXPECT_EQ(back_lo.v[l], static_cast<double>(f.v[l])) << "lane " << l;
+    EXPECT_EQ(back_hi.v[l], static_cast<double>(f.v[l + 4])) << "lane " << l + 4;
+  }
+}
+
+TEST(Simd, PairTermsInEightFloatLanesMatchTheScalarFloatFormulas) {
+  // The mixed-precision rows' arithmetic against the scalar float formulas:
+  // equal to float rounding (6e-8 relative), up to FMA contraction, for
+  // forces up to about 25 here (measured 2.1e-7 scaled for the first).
+  using F8 = simd::Vec8f;
+  EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 2e-6);
+  EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})), 2e-6);
+  EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::m2n4, WeightKind::cubic, Validity::error>(PairModel{})), 2e-6);
+  EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::general, WeightKind::none, Validity::error>(general_model())),
+            2e-6);
 }
 
 }  // namespace

@@ -7,8 +7,9 @@
 // Optimisations against the reference (each keeps results thread-count independent):
 //   - full lists, so each particle's sums are written by one thread, no atomics;
 //   - branch-free inner loop (masks for r < cutoff, clamped weight): for the
-//     plain physics in double, rows vectorised by hand four pairs at a time
-//     from packed records (pair_kernel_vec.hpp); otherwise under omp simd;
+//     plain physics, rows vectorised by hand four pairs at a time from packed
+//     records (pair_kernel_vec.hpp; eight at a time in mixed precision);
+//     for the extended physics under omp simd;
 //   - features fixed at compile time: no heat, energy or psi loads unless used;
 //   - the m = 2, n = 4 shape needs only r^2;
 //   - temperatures precomputed in the theta column (one gather instead of three);

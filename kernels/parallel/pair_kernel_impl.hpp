@@ -1,12 +1,11 @@
 #pragma once
 // Definition of parallel::pair_kernel<F>; included only by the files that
-// instantiate it (the generated kernel_table_*.cpp). The plain physics in
-// double runs pair_kernel_vec.hpp's hand-vectorised rows; the extended
-// physics and mixed precision run the omp simd loop below.
+// instantiate it (the generated kernel_table_*.cpp). The plain physics, in
+// double or mixed precision, runs pair_kernel_vec.hpp's hand-vectorised rows;
+// the extended physics (double only) runs the omp simd loop below.
 
 #include <array>
 #include <cmath>
-#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -15,31 +14,6 @@
 #include "kernels/parallel/pair_kernel_vec.hpp"
 
 namespace molten::parallel {
-
-namespace detail {
-
-// The constants in the pair arithmetic's type: the caller's own for double
-// (a reference: a copy, even loop-invariant, slows GCC 12's vectorised loop),
-// a float copy for mixed precision.
-template <typename R>
-decltype(auto) constants_in(const pair::Constants& c) {
-  if constexpr (std::is_same_v<R, double>) {
-    return (c);
-  } else {
-    return c.template as<R>();
-  }
-}
-
-// A pair's lengths in the arithmetic's type. Mixed precision runs only uniform
-// pairs (instantiable()), whose lengths are the model's.
-inline const pair::Geometry& geometry_in(const pair::PairCoefficients& pc, const pair::Constants&) {
-  return pc.geometry;
-}
-inline const pair::GeometryIn<float>& geometry_in(const pair::PairCoefficients&, const pair::ConstantsIn<float>& c) {
-  return c.geometry;
-}
-
-}  // namespace detail
 
 // One omp simd sweep per row; GCC vectorises it (8 lanes) with emulated gathers.
 template <KernelFeatures F>
@@ -53,10 +27,7 @@ KernelResult pair_kernel_omp_simd(const pair::Constants& c, const pair::MixingTa
   // Membership and the smooth heat weight need the pair's lengths; mixed pairs
   // read them (and the depth) from the table, scaled by expansion at their psi.
   constexpr bool reads_psi = F.thermoelastic || mixed;
-  // The pair's potential, weight and heat term are computed in R; differences,
-  // membership and the sums stay in double.
-  using R = std::conditional_t<F.precision == Precision::mixed, float, double>;
-  decltype(auto) c_r = detail::constants_in<R>(c);
+  static_assert(F.precision == Precision::fp64, "mixed precision runs the hand-vectorised rows");
 
   const std::size_t n = s.size();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
@@ -111,19 +82,17 @@ KernelResult pair_kernel_omp_simd(const pair::Constants& c, const pair::MixingTa
         if constexpr (mixed) mixed_pc = pair::coefficients_at(table_i[material[j]], psi_i, psi[j]);
         const pair::PairCoefficients& pc = mixed ? mixed_pc : uniform_pc;
         const bool inside = r2 < pc.geometry.cutoff2;
-        const pair::GeometryIn<R>& g = detail::geometry_in(pc, c_r);
-        const R r2_r = static_cast<R>(r2);
-        R weight = 1;  // of the heat term and of n_i
-        if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2_r), g).w;
+        const pair::Geometry& g = pc.geometry;
+        double weight = 1;  // of the heat term and of n_i
+        if constexpr (smooth) weight = pair::cubic_weight(std::sqrt(r2), g).w;
         members += inside ? weight : 0.0;
         if constexpr (F.force) {
           const double e = reads_psi ? pair::depth(psi_i, psi[j], pc.two_h_e_o, pc.inv_2h) : c.e_o;
-          const pair::PairTermsIn<R> t =
-              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2_r, static_cast<R>(e), g, c_r);
-          R f_over_r = t.force_over_r;
+          const pair::PairTerms t = pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, g, c);
+          double f_over_r = t.force_over_r;
           if constexpr (F.damping) {
             const double dv_dot_d = (vx[j] - vxi) * dx + (vy[j] - vyi) * dy + (vz[j] - vzi) * dz;
-            f_over_r += pair::damping_over_r2<F.weight>(r2_r, static_cast<R>(dv_dot_d), g, c_r);
+            f_over_r += pair::damping_over_r2<F.weight>(r2, dv_dot_d, g, c);
           }
           const double fr = inside ? f_over_r : 0.0;
           fxi += fr * dx;
@@ -132,7 +101,7 @@ KernelResult pair_kernel_omp_simd(const pair::Constants& c, const pair::MixingTa
           if constexpr (F.energy) energy_i += inside ? 0.5 * t.energy : 0.0;
         }
         if constexpr (F.heat) {
-          double g_ij = weight * pair::heat_term(theta_i, theta[j], r2_r);
+          double g_ij = weight * pair::heat_term(theta_i, theta[j], r2);
           if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, n_nb[j]);
           if constexpr (per_particle_k) g_ij *= pair::harmonic_mean(k_i, k_col[j]);
           if constexpr (tensor_k) g_ij *= c.tensor.along(dx, dy, dz) / r2;

@@ -1,9 +1,9 @@
 #pragma once
-// The parallel pair kernel for the plain physics in double precision, with
-// each row vectorised by hand: kVecLanes pairs per simd::Vec block. Included only
-// by pair_kernel_impl.hpp, whose pair_kernel<F> calls it for those feature
-// sets (hand_vectorised()); the extended physics and mixed precision keep the
-// omp simd loop there.
+// The parallel pair kernel for the plain physics, with each row vectorised by
+// hand: kVecLanes pairs per simd::Vec block (in mixed precision, two blocks
+// whose pair arithmetic runs as eight floats). Included only by
+// pair_kernel_impl.hpp, whose pair_kernel<F> calls it for those feature sets
+// (hand_vectorised()); the extended physics keeps the omp simd loop there.
 //
 // Why: in the omp simd loop GCC 12 gathers x, y, z, psi and theta by scalar
 // loads and inserts, about half of that loop's time (docs/performance.md).
@@ -27,8 +27,8 @@
 namespace molten::parallel {
 
 // The feature sets pair_kernel_vec serves: one material (no per-pair table),
-// one scalar k, the full heat sum, in double.
-constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended() && f.precision == Precision::fp64; }
+// one scalar k, the full heat sum, in double or in mixed precision.
+constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended(); }
 
 // Pairs per block: four doubles, one 256-bit register. Eight (AVX-512, one
 // 512-bit register) was measured no faster on the benchmark machine
@@ -71,6 +71,11 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
              iLz = box.inverse_image_length(2);
   const pair::ConstantsIn<Vec> cv = c.as<Vec>();
   const pair::GeometryIn<Vec>& g = cv.geometry;
+  // Mixed precision: the pair's potential, weight and heat term in float, on
+  // eight pairs at once; positions, differences, membership and sums in double.
+  constexpr bool mixed_precision = F.precision == Precision::mixed;
+  using VecF = simd::Vec8f;
+  const pair::ConstantsIn<VecF> cf = c.as<VecF>();
   const Vec zero = 0.0;
 
   // The same blocks as the omp simd kernel, written out. The lambdas in the
@@ -143,8 +148,71 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
         }
       };
 
+      // Two blocks of N pairs in mixed precision: the terms of 2N pairs in one
+      // float vector, taken back to double for the sums, the first block's before the second's.
+      auto tail_mixed = [&](const Head& ha, const Head& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
+        const Mask in_a = (ha.r2 < g.cutoff2) & live_a, in_b = (hb.r2 < g.cutoff2) & live_b;
+        members = simd::select(in_a, members + 1.0, members);
+        members = simd::select(in_b, members + 1.0, members);
+        const VecF r2 = simd::narrow(ha.r2, hb.r2);
+        if constexpr (F.force) {
+          const VecF e = F.thermoelastic ? simd::narrow(pair::depth(psi_i, ha.psi_j, cv.two_h_e_o, cv.inv_2h),
+                                                        pair::depth(psi_i, hb.psi_j, cv.two_h_e_o, cv.inv_2h))
+                                         : cf.e_o;
+          const pair::PairTermsIn<VecF> t =
+              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, cf.geometry, cf);
+          VecF f_over_r = t.force_over_r;
+          if constexpr (F.damping) {
+            f_over_r += pair::damping_over_r2<F.weight>(r2, simd::narrow(ha.dv_dot_d, hb.dv_dot_d), cf.geometry, cf);
+          }
+          Vec fa, fb;
+          simd::widen(f_over_r, fa, fb);
+          fxi = simd::select(in_a, fxi + fa * ha.dx, fxi);
+          fyi = simd::select(in_a, fyi + fa * ha.dy, fyi);
+          fzi = simd::select(in_a, fzi + fa * ha.dz, fzi);
+          fxi = simd::select(in_b, fxi + fb * hb.dx, fxi);
+          fyi = simd::select(in_b, fyi + fb * hb.dy, fyi);
+          fzi = simd::select(in_b, fzi + fb * hb.dz, fzi);
+        }
+        if constexpr (F.heat) {
+          // The difference in double, as pair::heat_term takes it.
+          const VecF g_ij = simd::narrow(ha.theta_j - theta_i, hb.theta_j - theta_i) / r2;
+          Vec ga, gb;
+          simd::widen(g_ij, ga, gb);
+          if constexpr (symmetric) ga *= pair::symmetric_scale(n_i, ha.n_j), gb *= pair::symmetric_scale(n_i, hb.n_j);
+          heat = simd::select(in_a, heat + ga, heat);
+          heat = simd::select(in_b, heat + gb, heat);
+        }
+      };
+
       const std::uint32_t* row = list.row(i);
       const std::uint32_t count = list.count(i);
+      auto blocks_of_row_mixed = [&](auto wrap) __attribute__((always_inline)) {
+        constexpr std::uint32_t M = 2 * N;
+        const Mask all = simd::first_lanes<N>(N), none = simd::first_lanes<N>(0);
+        std::uint32_t k = 0;
+        if (count >= M) {
+          Head now_a = head(wrap, row), now_b = head(wrap, row + N);
+          for (k = M; k + M <= count; k += M) {
+            const Head next_a = head(wrap, row + k), next_b = head(wrap, row + k + N);
+            tail_mixed(now_a, now_b, all, all);
+            now_a = next_a, now_b = next_b;
+          }
+          tail_mixed(now_a, now_b, all, all);
+        }
+        if (k < count) {
+          // As below; with at most N pairs left, the second block repeats the first, masked off.
+          const std::uint32_t left = count - k;
+          std::uint32_t j[M];
+          for (std::uint32_t l = 0; l < M; ++l) j[l] = row[k + l < count ? k + l : k];
+          const Head first = head(wrap, j);
+          if (left <= N) {
+            tail_mixed(first, first, simd::first_lanes<N>(left), none);
+          } else {
+            tail_mixed(first, head(wrap, j + N), all, simd::first_lanes<N>(left - N));
+          }
+        }
+      };
       auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
         std::uint32_t k = 0;
         if (count >= N) {
@@ -166,7 +234,13 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
         }
       };
       // Once per row, outside the pair loop: most rows are away from the faces.
-      if (list.wraps(i)) {
+      if constexpr (mixed_precision) {
+        if (list.wraps(i)) {
+          blocks_of_row_mixed(std::true_type{});
+        } else {
+          blocks_of_row_mixed(std::false_type{});
+        }
+      } else if (list.wraps(i)) {
         blocks_of_row(std::true_type{});
       } else {
         blocks_of_row(std::false_type{});

@@ -1,6 +1,6 @@
 #pragma once
-// N doubles in one register (GCC/Clang vector extensions), with the operations
-// the pair formulas use, so that kernels/pair_formulas.hpp runs unchanged on a
+// N doubles (or eight floats) in one register (GCC/Clang vector extensions),
+// with the operations the pair formulas use, so that kernels/pair_formulas.hpp runs unchanged on a
 // block of N pairs. The scalar overloads of select() beside them keep the
 // same formulas plain for the reference path.
 //
@@ -15,29 +15,43 @@
 
 namespace molten::simd {
 
-template <int N>
+template <int N, typename T = double>
 struct Raw;
 template <>
-struct Raw<4> {
+struct Raw<4, double> {
   using type = double __attribute__((vector_size(32)));
   using mask = std::int64_t __attribute__((vector_size(32)));
 };
-
-// Lanes all-ones where true, all-zeros where false (a vector comparison's result).
-template <int N>
-struct Mask {
-  typename Raw<N>::mask m;
+// Eight floats in one 256-bit register: the pair arithmetic of the
+// mixed-precision rows (two blocks of four pairs at once).
+template <>
+struct Raw<8, float> {
+  using type = float __attribute__((vector_size(32)));
+  using mask = std::int32_t __attribute__((vector_size(32)));
+};
+// Four floats: only the halves narrow() joins.
+template <>
+struct Raw<4, float> {
+  using type = float __attribute__((vector_size(16)));
+  using mask = std::int32_t __attribute__((vector_size(16)));
 };
 
-template <int N>
+// Lanes all-ones where true, all-zeros where false (a vector comparison's result).
+template <int N, typename T = double>
+struct Mask {
+  typename Raw<N, T>::mask m;
+};
+
+template <int N, typename T = double>
 struct Vec {
-  using RawVec = typename Raw<N>::type;
+  using RawVec = typename Raw<N, T>::type;
   RawVec v;
 
   Vec() = default;
   // Implicit from a scalar (broadcast), so R(0), R(1) and scalar * Vec read
-  // in the pair formulas as they do for double.
-  Vec(double s) : v(RawVec{} + s) {}  // NOLINT(google-explicit-constructor)
+  // in the pair formulas as they do for double. A float Vec rounds the
+  // double once, as the scalar float formulas do.
+  Vec(double s) : v(RawVec{} + static_cast<T>(s)) {}  // NOLINT(google-explicit-constructor)
   explicit Vec(RawVec r) : v(r) {}
 
   Vec& operator+=(Vec o) {
@@ -59,17 +73,19 @@ struct Vec {
   friend Vec operator*(Vec a, Vec b) { return Vec(a.v * b.v); }
   friend Vec operator/(Vec a, Vec b) { return Vec(a.v / b.v); }
   friend Vec operator-(Vec a) { return Vec(-a.v); }
-  friend Mask<N> operator<(Vec a, Vec b) { return {a.v < b.v}; }
-  friend Mask<N> operator>(Vec a, Vec b) { return {a.v > b.v}; }
+  friend Mask<N, T> operator<(Vec a, Vec b) { return {a.v < b.v}; }
+  friend Mask<N, T> operator>(Vec a, Vec b) { return {a.v > b.v}; }
 };
 
-template <int N>
-inline Mask<N> operator&(Mask<N> a, Mask<N> b) { return {a.m & b.m}; }
+using Vec8f = Vec<8, float>;
+
+template <int N, typename T>
+inline Mask<N, T> operator&(Mask<N, T> a, Mask<N, T> b) { return {a.m & b.m}; }
 
 
 // a where the mask is set, b elsewhere: the vector form of `m ? a : b`.
-template <int N>
-inline Vec<N> select(Mask<N> m, Vec<N> a, Vec<N> b) { return Vec<N>(m.m ? a.v : b.v); }
+template <int N, typename T>
+inline Vec<N, T> select(Mask<N, T> m, Vec<N, T> a, Vec<N, T> b) { return Vec<N, T>(m.m ? a.v : b.v); }
 inline double select(bool m, double a, double b) { return m ? a : b; }
 inline float select(bool m, float a, float b) { return m ? a : b; }
 
@@ -91,14 +107,28 @@ inline Vec<4> max(Vec<4> a, Vec<4> b) {
   return Vec<4>(a.v > b.v ? a.v : b.v);
 #endif
 }
+inline Vec8f min(Vec8f a, Vec8f b) {
+#ifdef __AVX__
+  return Vec8f(__builtin_ia32_minps256(a.v, b.v));
+#else
+  return Vec8f(a.v < b.v ? a.v : b.v);
+#endif
+}
+inline Vec8f max(Vec8f a, Vec8f b) {
+#ifdef __AVX__
+  return Vec8f(__builtin_ia32_maxps256(a.v, b.v));
+#else
+  return Vec8f(a.v > b.v ? a.v : b.v);
+#endif
+}
 inline double min(double a, double b) { return a < b ? a : b; }
 inline double max(double a, double b) { return a > b ? a : b; }
 inline float min(float a, float b) { return a < b ? a : b; }
 inline float max(float a, float b) { return a > b ? a : b; }
 
-template <int N>
-inline Vec<N> sqrt(Vec<N> a) {
-  Vec<N> r;
+template <int N, typename T>
+inline Vec<N, T> sqrt(Vec<N, T> a) {
+  Vec<N, T> r;
   for (int l = 0; l < N; ++l) r.v[l] = std::sqrt(a.v[l]);
   return r;
 }
@@ -113,9 +143,9 @@ inline Vec<N> round_nearest(Vec<N> a) {
 }
 
 // The lanes' sum in a fixed tree: lane l with lane l + N/2, and so on down.
-template <int N>
-inline double horizontal_sum(Vec<N> a) {
-  double s[N];
+template <int N, typename T>
+inline T horizontal_sum(Vec<N, T> a) {
+  T s[N];
   for (int l = 0; l < N; ++l) s[l] = a.v[l];
   for (int w = N / 2; w >= 1; w /= 2) {
     for (int l = 0; l < w; ++l) s[l] += s[l + w];
@@ -129,6 +159,19 @@ inline Mask<N> first_lanes(std::uint32_t live) {
   typename Raw<N>::mask lane;
   for (int l = 0; l < N; ++l) lane[l] = l;
   return {lane < static_cast<std::int64_t>(live)};
+}
+
+// Two blocks of four doubles as one of eight floats (lo in lanes 0-3), each
+// lane rounded once, and back: where the mixed-precision rows change precision.
+inline Vec8f narrow(Vec<4> lo, Vec<4> hi) {
+  using F4 = Raw<4, float>::type;
+  const F4 a = __builtin_convertvector(lo.v, F4), b = __builtin_convertvector(hi.v, F4);
+  return Vec8f(__builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7));
+}
+inline void widen(Vec8f f, Vec<4>& lo, Vec<4>& hi) {
+  using D4 = Raw<4, double>::type;
+  lo = Vec<4>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 0, 1, 2, 3), D4));
+  hi = Vec<4>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 4, 5, 6, 7), D4));
 }
 
 // Element l of column `col` at index j[l], for columns that have no record.
