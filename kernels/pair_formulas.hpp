@@ -25,7 +25,8 @@ using std::sqrt;
 
 // The lengths of one pair's potential and weight: the model's (Constants::geometry),
 // or a mixed material pair's scaled by thermal expansion (at_scale). R is the
-// pair arithmetic's type: double, or float in the mixed-precision kernels.
+// pair arithmetic's type: double or simd::Vec<4> in double, simd::Vec8f in the
+// mixed-precision rows (float, its scalar twin, in the tests).
 template <typename R>
 struct GeometryIn {
   R r_o = 1, r_o2 = 1;
@@ -46,7 +47,7 @@ using Geometry = GeometryIn<double>;
 
 // Per-step constants derived from a PairModel, so the pair loop does no division
 // by parameters and no parameter lookups. Always computed in double (from());
-// the mixed-precision kernels use their float copy (as<float>()).
+// the mixed-precision rows use their copy in eight floats (as<simd::Vec8f>()).
 template <typename R>
 struct ConstantsIn {
   R e_o = 1;

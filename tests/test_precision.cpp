@@ -70,12 +70,19 @@ struct Errors {
   }
 };
 
-// One force + heat evaluation of the parallel kernel at `precision` against the reference.
-Errors evaluation_errors(const System& system, const PairModel& model, Precision precision) {
+// One evaluation of the parallel kernel at `precision` against the reference:
+// force + heat unless `force` or `heat` says otherwise (a part not computed
+// counts as error 0). `psi_zero`: the system's psi is all zero, so the force
+// kernel may leave out the thermoelastic depth.
+Errors evaluation_errors(const System& system, const PairModel& model, Precision precision, bool force = true,
+                         bool heat = true, bool psi_zero = false) {
   ParticleStore par = system.store, ref = system.store;
   NeighbourList list(model.cutoff(), {0.2, 0});
   list.build(par, system.box);
-  const KernelFeatures f = select_features(model, {true, true, false, precision}, false);
+  const KernelFeatures f = select_features(model, {force, heat, false, precision}, psi_zero);
+  if (force) {
+    EXPECT_EQ(f.thermoelastic, !psi_zero);
+  }
   EXPECT_EQ(f.precision, precision);
   const ParallelPairKernel kernel(model);
   kernel(f, system.box, list, par);
@@ -85,8 +92,10 @@ Errors evaluation_errors(const System& system, const PairModel& model, Precision
   Errors e;
   for (std::size_t i = 0; i < par.size(); ++i) {
     const std::size_t k = index.at(par.id[i]);
-    for (int a = 0; a < 3; ++a) e.force = std::max(e.force, testing::scaled_error(par.force(i)[a], ref.force(k)[a]));
-    e.heat = std::max(e.heat, testing::scaled_error(par.heat_rate[i], ref.heat_rate[k]));
+    for (int a = 0; a < 3 && force; ++a) {
+      e.force = std::max(e.force, testing::scaled_error(par.force(i)[a], ref.force(k)[a]));
+    }
+    if (heat) e.heat = std::max(e.heat, testing::scaled_error(par.heat_rate[i], ref.heat_rate[k]));
     EXPECT_EQ(par.n_neighbours[i], ref.n_neighbours[k]) << "membership is decided in double";
     e.largest_force = std::max(e.largest_force, ref.force(k).norm());
     e.largest_heat = std::max(e.largest_heat, std::abs(ref.heat_rate[k]));
@@ -111,6 +120,21 @@ TEST(MixedPrecision, OneEvaluationAgreesWithTheReferenceForEveryCoveredVariant) 
     EXPECT_GT(mixed.force, 1e-9);
     EXPECT_GT(mixed.force, 100.0 * fp64.force);
   }
+}
+
+TEST(MixedPrecision, ForceOnlyAndHeatOnlyKernelsAgreeWithTheReference) {
+  const System hot = testing::fcc_system(9, true, 1.5, 0.08);
+  const System cold = testing::fcc_system(9, true, 0.0, 0.08);
+  const Errors force_only = evaluation_errors(hot, PairModel{}, Precision::mixed, true, false);
+  const Errors heat_only = evaluation_errors(hot, PairModel{}, Precision::mixed, false, true);
+  // psi = 0 everywhere: the kernel takes the material's depth e_o, in float.
+  const Errors plain_depth = evaluation_errors(cold, PairModel{}, Precision::mixed, true, false, true);
+  for (const Errors& e : {force_only, heat_only, plain_depth}) {
+    EXPECT_TRUE(e.within_tolerance()) << "force " << e.force << ", heat " << e.heat;
+  }
+  EXPECT_GT(force_only.force, 1e-9);
+  EXPECT_GT(heat_only.heat, 1e-12);
+  EXPECT_GT(plain_depth.force, 1e-9);
 }
 
 TEST(MixedPrecision, IsRefusedForPhysicsItIsNotCompiledFor) {

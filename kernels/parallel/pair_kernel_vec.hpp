@@ -74,6 +74,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   // Mixed precision: the pair's potential, weight and heat term in float, on
   // eight pairs at once; positions, differences, membership and sums in double.
   constexpr bool mixed_precision = F.precision == Precision::mixed;
+  static_assert(!mixed_precision || !F.energy, "energies are summed by the double kernels (canonical())");
   using VecF = simd::Vec8f;
   const pair::ConstantsIn<VecF> cf = c.as<VecF>();
   const Vec zero = 0.0;
