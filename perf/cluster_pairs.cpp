@@ -23,6 +23,38 @@ struct Bounds {
   double half[3];
 };
 
+// Each cluster's box around its particles, coordinate(slot, axis) giving
+// their positions; fillers are left out.
+template <class Coordinate>
+std::vector<Bounds> cluster_bounds(const ClusterPairList& l, Coordinate coordinate) {
+  std::vector<Bounds> bounds(l.clusters);
+  for (std::size_t c = 0; c < l.clusters; ++c) {
+    for (int a = 0; a < 3; ++a) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (int k = 0; k < kClusterSize; ++k) {
+        const std::size_t slot = c * kClusterSize + k;
+        if (l.particle_of_slot[slot] == ClusterPairList::kFiller) continue;
+        const double v = coordinate(slot, a);
+        lo = std::min(lo, v), hi = std::max(hi, v);
+      }
+      bounds[c].centre[a] = 0.5 * (lo + hi);
+      bounds[c].half[a] = 0.5 * (hi - lo);
+    }
+  }
+  return bounds;
+}
+
+// The squared distance under the minimum image between box b and the box
+// of half extents `half` (zeros: a point) about `centre`.
+double box_distance2(const Box& box, const double (&centre)[3], const double (&half)[3], const Bounds& b) {
+  double d2 = 0.0;
+  for (int a = 0; a < 3; ++a) {
+    const double gap = std::abs(box.minimum_image(b.centre[a] - centre[a], a)) - half[a] - b.half[a];
+    if (gap > 0.0) d2 += gap * gap;
+  }
+  return d2;
+}
+
 }  // namespace
 
 ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, double list_radius) {
@@ -87,21 +119,8 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
       l.particle_of_slot[std::size_t{first_cluster[c]} * kClusterSize + (k - start[c])] = sorted[k];
     }
   }
-  std::vector<Bounds> bounds(l.clusters);
-  for (std::size_t ci = 0; ci < l.clusters; ++ci) {
-    double lo_c[3], hi_c[3];
-    std::fill(lo_c, lo_c + 3, std::numeric_limits<double>::infinity());
-    std::fill(hi_c, hi_c + 3, -std::numeric_limits<double>::infinity());
-    for (int k = 0; k < kClusterSize; ++k) {
-      const std::uint32_t p = l.particle_of_slot[ci * kClusterSize + k];
-      if (p == ClusterPairList::kFiller) continue;
-      for (int a = 0; a < 3; ++a) lo_c[a] = std::min(lo_c[a], w[a][p]), hi_c[a] = std::max(hi_c[a], w[a][p]);
-    }
-    for (int a = 0; a < 3; ++a) {
-      bounds[ci].centre[a] = 0.5 * (lo_c[a] + hi_c[a]);
-      bounds[ci].half[a] = 0.5 * (hi_c[a] - lo_c[a]);
-    }
-  }
+  const std::vector<Bounds> bounds =
+      cluster_bounds(l, [&](std::size_t slot, int a) { return w[a][l.particle_of_slot[slot]]; });
 
   // Cluster pairs whose boxes come within the list radius, under the minimum image.
   const double r2_list = list_radius * list_radius;
@@ -127,13 +146,7 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
             const int jx = (cx + ox + cols[0]) % cols[0], jy = (cy + oy + cols[1]) % cols[1];
             const std::size_t cj_col = static_cast<std::size_t>(jx) * cols[1] + jy;
             for (std::uint32_t cj = first_cluster[cj_col]; cj < first_cluster[cj_col + 1]; ++cj) {
-              const Bounds& bj = bounds[cj];
-              double d2 = 0.0;
-              for (int a = 0; a < 3; ++a) {
-                const double gap = std::abs(box.minimum_image(bj.centre[a] - bi.centre[a], a)) - bi.half[a] - bj.half[a];
-                if (gap > 0.0) d2 += gap * gap;
-              }
-              if (d2 < r2_list) row.push_back(cj);
+              if (box_distance2(box, bi.centre, bi.half, bounds[cj]) < r2_list) row.push_back(cj);
             }
           }
         }
@@ -171,33 +184,16 @@ void pack_clusters(ClusterPairList& l, const ParticleStore& s) {
 
 double particle_cluster_slots(const ClusterPairList& l, const Box& box, double list_radius) {
   constexpr int C = kClusterSize;
-  std::vector<Bounds> bounds(l.clusters);
-  for (std::size_t c = 0; c < l.clusters; ++c) {
-    const double* col[3] = {l.x.data(), l.y.data(), l.z.data()};
-    for (int a = 0; a < 3; ++a) {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-      for (int k = 0; k < C; ++k) {
-        const double v = col[a][c * C + k];
-        if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
-      }
-      bounds[c].centre[a] = 0.5 * (lo + hi);
-      bounds[c].half[a] = 0.5 * (hi - lo);
-    }
-  }
+  const double* col[3] = {l.x.data(), l.y.data(), l.z.data()};
+  const std::vector<Bounds> bounds = cluster_bounds(l, [&](std::size_t slot, int a) { return col[a][slot]; });
   double slots = 0.0;
   for (std::size_t ci = 0; ci < l.clusters; ++ci) {
     for (int k = 0; k < C; ++k) {
       const std::size_t si = ci * C + k;
       if (l.particle_of_slot[si] == ClusterPairList::kFiller) continue;
-      const double p[3] = {l.x[si], l.y[si], l.z[si]};
+      const double p[3] = {l.x[si], l.y[si], l.z[si]}, point[3] = {0.0, 0.0, 0.0};
       for (std::uint32_t e = l.offsets[ci]; e < l.offsets[ci + 1]; ++e) {
-        const Bounds& b = bounds[l.j_clusters[e]];
-        double d2 = 0.0;
-        for (int a = 0; a < 3; ++a) {
-          const double gap = std::abs(box.minimum_image(b.centre[a] - p[a], a)) - b.half[a];
-          if (gap > 0.0) d2 += gap * gap;
-        }
-        if (d2 < list_radius * list_radius) slots += C;
+        if (box_distance2(box, p, point, bounds[l.j_clusters[e]]) < list_radius * list_radius) slots += C;
       }
     }
   }

@@ -186,62 +186,65 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
         }
       };
 
+      // A step of the row: one block of N pairs in double, two in mixed
+      // precision, whose pair arithmetic shares one float vector.
+      constexpr std::uint32_t B = mixed_precision ? 2 : 1, M = B * N;
+      // Two named Heads, not an array of B: GCC 12 kept an array's Heads in
+      // memory and the rows ran 1.7-2 times slower (docs/performance.md).
+      struct HeadPair {
+        Head a, b;
+      };
+      using Step = std::conditional_t<B == 1, Head, HeadPair>;
+      auto step_head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
+        if constexpr (B == 1) {
+          return head(wrap, j);
+        } else {
+          return HeadPair{head(wrap, j), head(wrap, j + N)};
+        }
+      };
+      auto step_tail = [&](const Step& heads) __attribute__((always_inline)) {
+        const Mask all = simd::first_lanes<N>(N);
+        if constexpr (B == 1) {
+          tail(heads, all);
+        } else {
+          tail_mixed(heads.a, heads.b, all, all);
+        }
+      };
+
       const std::uint32_t* row = list.row(i);
       const std::uint32_t count = list.count(i);
-      auto blocks_of_row_mixed = [&](auto wrap) __attribute__((always_inline)) {
-        constexpr std::uint32_t M = 2 * N;
-        const Mask all = simd::first_lanes<N>(N), none = simd::first_lanes<N>(0);
+      auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
         std::uint32_t k = 0;
         if (count >= M) {
-          Head now_a = head(wrap, row), now_b = head(wrap, row + N);
+          // The steps' sums are taken in row order, as without the pipeline.
+          Step now = step_head(wrap, row);
           for (k = M; k + M <= count; k += M) {
-            const Head next_a = head(wrap, row + k), next_b = head(wrap, row + k + N);
-            tail_mixed(now_a, now_b, all, all);
-            now_a = next_a, now_b = next_b;
+            const Step next = step_head(wrap, row + k);
+            step_tail(now);
+            now = next;
           }
-          tail_mixed(now_a, now_b, all, all);
+          step_tail(now);
         }
         if (k < count) {
-          // As below; with at most N pairs left, the second block repeats the first, masked off.
+          // The last step's empty lanes repeat its first neighbour, so they
+          // compute finite values that the mask then drops. In mixed
+          // precision, with at most N pairs left, the second block is the
+          // first again, masked off.
           const std::uint32_t left = count - k;
           std::uint32_t j[M];
           for (std::uint32_t l = 0; l < M; ++l) j[l] = row[k + l < count ? k + l : k];
           const Head first = head(wrap, j);
-          if (left <= N) {
-            tail_mixed(first, first, simd::first_lanes<N>(left), none);
+          if constexpr (B == 1) {
+            tail(first, simd::first_lanes<N>(left));
+          } else if (left <= N) {
+            tail_mixed(first, first, simd::first_lanes<N>(left), simd::first_lanes<N>(0));
           } else {
-            tail_mixed(first, head(wrap, j + N), all, simd::first_lanes<N>(left - N));
+            tail_mixed(first, head(wrap, j + N), simd::first_lanes<N>(N), simd::first_lanes<N>(left - N));
           }
-        }
-      };
-      auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
-        std::uint32_t k = 0;
-        if (count >= N) {
-          // The blocks' sums are taken in row order, as without the pipeline.
-          Head now = head(wrap, row);
-          for (k = N; k + N <= count; k += N) {
-            const Head next = head(wrap, row + k);
-            tail(now, simd::first_lanes<N>(N));
-            now = next;
-          }
-          tail(now, simd::first_lanes<N>(N));
-        }
-        if (k < count) {
-          // The last block's empty lanes repeat its first neighbour, so they
-          // compute finite values that the mask then drops.
-          std::uint32_t j[N];
-          for (std::uint32_t l = 0; l < N; ++l) j[l] = row[k + l < count ? k + l : k];
-          tail(head(wrap, j), simd::first_lanes<N>(count - k));
         }
       };
       // Once per row, outside the pair loop: most rows are away from the faces.
-      if constexpr (mixed_precision) {
-        if (list.wraps(i)) {
-          blocks_of_row_mixed(std::true_type{});
-        } else {
-          blocks_of_row_mixed(std::false_type{});
-        }
-      } else if (list.wraps(i)) {
+      if (list.wraps(i)) {
         blocks_of_row(std::true_type{});
       } else {
         blocks_of_row(std::false_type{});
