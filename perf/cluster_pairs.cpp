@@ -191,9 +191,9 @@ double particle_cluster_slots(const ClusterPairList& l, const Box& box, double l
     for (int k = 0; k < C; ++k) {
       const std::size_t si = ci * C + k;
       if (l.particle_of_slot[si] == ClusterPairList::kFiller) continue;
-      const double p[3] = {l.x[si], l.y[si], l.z[si]}, point[3] = {0.0, 0.0, 0.0};
+      const double p[3] = {l.x[si], l.y[si], l.z[si]}, zero_half[3] = {0.0, 0.0, 0.0};
       for (std::uint32_t e = l.offsets[ci]; e < l.offsets[ci + 1]; ++e) {
-        if (box_distance2(box, p, point, bounds[l.j_clusters[e]]) < list_radius * list_radius) slots += C;
+        if (box_distance2(box, p, zero_half, bounds[l.j_clusters[e]]) < list_radius * list_radius) slots += C;
       }
     }
   }

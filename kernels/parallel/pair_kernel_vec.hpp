@@ -190,7 +190,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
       // precision, whose pair arithmetic shares one float vector.
       constexpr std::uint32_t B = mixed_precision ? 2 : 1, M = B * N;
       // Two named Heads, not an array of B: GCC 12 kept an array's Heads in
-      // memory and the rows ran 1.7-2 times slower (docs/performance.md).
+      // memory and the rows ran 1.6-1.9 times slower (docs/performance.md).
       struct HeadPair {
         Head a, b;
       };
