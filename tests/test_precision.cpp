@@ -15,6 +15,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <set>
 #include <unordered_map>
 
 #include "core/simulation.hpp"
@@ -135,6 +137,50 @@ TEST(MixedPrecision, ForceOnlyAndHeatOnlyKernelsAgreeWithTheReference) {
   EXPECT_GT(force_only.force, 1e-9);
   EXPECT_GT(heat_only.heat, 1e-12);
   EXPECT_GT(plain_depth.force, 1e-9);
+}
+
+// An FCC crystal (4000 sites) with sites left empty, more of them the nearer
+// x is to the box's faces: the kept fraction is 0.03 + 0.97 sin^2(pi x / L),
+// so rows hold anything from one or two entries to the full 42. Every row
+// length from 1 to 15 occurs for each of eight seeds tried.
+System thinned_crystal() {
+  const System full = testing::fcc_system(10, true, 1.5, 0.08);
+  System s;
+  s.box = full.box;
+  Random rng(19);
+  const double L = full.box.lengths()[0], lo = full.box.lo()[0];
+  for (std::size_t i = 0; i < full.store.size(); ++i) {
+    const double keep = 0.03 + 0.97 * std::pow(std::sin(std::numbers::pi * (full.store.x[i] - lo) / L), 2);
+    if (rng.uniform(0.0, 1.0) >= keep) continue;
+    ParticleInit p;
+    p.position = {full.store.x[i], full.store.y[i], full.store.z[i]};
+    p.velocity = {full.store.vx[i], full.store.vy[i], full.store.vz[i]};
+    p.psi = full.store.psi[i];
+    s.store.add(p);
+  }
+  return s;
+}
+
+// The rows' last, partial step has its own paths: in double one block of 4
+// pairs masked to 1-3 lanes; in mixed precision two blocks, the second the
+// first again when at most 4 pairs are left, else its own, masked. Row
+// lengths 1 to 15 reach each of them with and without whole steps before.
+TEST(MixedPrecision, RowsOfEveryShortLengthAgreeWithTheReference) {
+  const System s = thinned_crystal();
+  ParticleStore store = s.store;
+  NeighbourList list(PairModel{}.cutoff(), {0.2, 0});
+  list.build(store, s.box);
+  std::set<std::uint32_t> lengths;
+  for (std::size_t i = 0; i < store.size(); ++i) lengths.insert(list.count(i));
+  for (std::uint32_t c = 1; c <= 15; ++c) EXPECT_TRUE(lengths.count(c)) << "no row holds " << c << " entries";
+  EXPECT_GE(*lengths.rbegin(), 40u) << "the dense side keeps nearly full rows";
+
+  const Errors mixed = evaluation_errors(s, PairModel{}, Precision::mixed);
+  EXPECT_TRUE(mixed.within_tolerance()) << "force " << mixed.force << ", heat " << mixed.heat;
+  EXPECT_GT(mixed.largest_force, 0.1);
+  const Errors fp64 = evaluation_errors(s, PairModel{}, Precision::fp64);
+  EXPECT_LT(fp64.force, 1e-12 * std::max(fp64.largest_force, 1.0));
+  EXPECT_LT(fp64.heat, 1e-12 * std::max(fp64.largest_heat, 1.0));
 }
 
 TEST(MixedPrecision, IsRefusedForPhysicsItIsNotCompiledFor) {
