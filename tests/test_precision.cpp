@@ -65,6 +65,7 @@ std::vector<std::pair<const char*, PairModel>> covered_variants() {
 struct Errors {
   double force = 0.0, heat = 0.0;  // largest scaled errors
   double largest_force = 0.0, largest_heat = 0.0;
+  std::set<std::uint32_t> row_lengths;  // the distinct row lengths of the list evaluated
 
   [[nodiscard]] bool within_tolerance() const {
     return force < kRelativeTolerance * std::max(largest_force, 1.0) &&
@@ -75,7 +76,7 @@ struct Errors {
 // One evaluation of the parallel kernel at `precision` against the reference:
 // force + heat unless `force` or `heat` says otherwise (a part not computed
 // counts as error 0). `psi_zero`: the system's psi is all zero, so the force
-// kernel may leave out the thermoelastic depth.
+// kernel may leave out the thermoelastic depth. Also records the rows' lengths.
 Errors evaluation_errors(const System& system, const PairModel& model, Precision precision, bool force = true,
                          bool heat = true, bool psi_zero = false) {
   ParticleStore par = system.store, ref = system.store;
@@ -93,6 +94,7 @@ Errors evaluation_errors(const System& system, const PairModel& model, Precision
   for (std::size_t i = 0; i < ref.size(); ++i) index[ref.id[i]] = i;
   Errors e;
   for (std::size_t i = 0; i < par.size(); ++i) {
+    e.row_lengths.insert(list.count(i));
     const std::size_t k = index.at(par.id[i]);
     for (int a = 0; a < 3 && force; ++a) {
       e.force = std::max(e.force, testing::scaled_error(par.force(i)[a], ref.force(k)[a]));
@@ -167,15 +169,11 @@ System thinned_crystal() {
 // lengths 1 to 15 reach each of them with and without whole steps before.
 TEST(MixedPrecision, RowsOfEveryShortLengthAgreeWithTheReference) {
   const System s = thinned_crystal();
-  ParticleStore store = s.store;
-  NeighbourList list(PairModel{}.cutoff(), {0.2, 0});
-  list.build(store, s.box);
-  std::set<std::uint32_t> lengths;
-  for (std::size_t i = 0; i < store.size(); ++i) lengths.insert(list.count(i));
-  for (std::uint32_t c = 1; c <= 15; ++c) EXPECT_TRUE(lengths.count(c)) << "no row holds " << c << " entries";
-  EXPECT_GE(*lengths.rbegin(), 40u) << "the dense side keeps nearly full rows";
-
   const Errors mixed = evaluation_errors(s, PairModel{}, Precision::mixed);
+  const std::set<std::uint32_t>& lengths = mixed.row_lengths;
+  for (std::uint32_t c = 1; c <= 15; ++c) EXPECT_TRUE(lengths.count(c)) << "no row holds " << c << " entries";
+  ASSERT_FALSE(lengths.empty());
+  EXPECT_GE(*lengths.rbegin(), 40u) << "the dense side keeps nearly full rows";
   EXPECT_TRUE(mixed.within_tolerance()) << "force " << mixed.force << ", heat " << mixed.heat;
   EXPECT_GT(mixed.largest_force, 0.1);
   const Errors fp64 = evaluation_errors(s, PairModel{}, Precision::fp64);
