@@ -79,20 +79,6 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   const pair::ConstantsIn<VecF> cf = c.as<VecF>();
   const Vec zero = 0.0;
 
-  // A block of N pairs between its two stages (the row's `head` and `tail`).
-  struct Head {
-    Vec dx, dy, dz, r2, psi_j, theta_j, n_j, dv_dot_d;
-  };
-  // A step of a row: one block of N pairs in double, two in mixed precision,
-  // whose pair arithmetic shares one float vector; M pairs in all. Two named
-  // Heads, not an array of B: GCC 12 kept an array's Heads in memory and the
-  // rows ran 1.6-1.9 times slower (docs/performance.md).
-  constexpr std::uint32_t B = mixed_precision ? 2 : 1, M = B * N;
-  struct HeadPair {
-    Head a, b;
-  };
-  using Step = std::conditional_t<B == 1, Head, HeadPair>;
-
   // The same blocks as the omp simd kernel, written out. The lambdas in the
   // row are always_inline: the rows in a plain lambda ran 1.3-1.5 times
   // slower under GCC 12 (docs/performance.md).
@@ -116,6 +102,9 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
       // gathers) of the next block issues before the tail (the pair formulas
       // and the sums) of this one. Without `wrap` the row's minimum-image
       // shifts are all zero (NeighbourList::wraps).
+      struct Head {
+        Vec dx, dy, dz, r2, psi_j, theta_j, n_j, dv_dot_d;
+      };
       auto head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
         Head h{};  // the members F leaves unused stay zero, so copying a Head reads no indeterminate value
         Vec xj, yj, zj;
@@ -197,7 +186,15 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
         }
       };
 
-      // A step of the row (`Step` above).
+      // A step of the row: one block of N pairs in double, two in mixed
+      // precision, whose pair arithmetic shares one float vector.
+      constexpr std::uint32_t B = mixed_precision ? 2 : 1, M = B * N;
+      // Two named Heads, not an array of B: GCC 12 kept an array's Heads in
+      // memory and the rows ran 1.6-1.9 times slower (docs/performance.md).
+      struct HeadPair {
+        Head a, b;
+      };
+      using Step = std::conditional_t<B == 1, Head, HeadPair>;
       auto step_head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
         if constexpr (B == 1) {
           return head(wrap, j);
