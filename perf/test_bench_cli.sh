@@ -64,9 +64,13 @@ expect 0 "a pinned one-thread run" 'machine/fma' "$bench" --molten_pin_1thread -
   --benchmark_filter='^machine/fma/' --benchmark_min_time=0.01 --benchmark_repetitions=1 \
   --benchmark_out="$work/pinned.json" --benchmark_out_format=json
 expect 0 "its JSON names the CPU" '"molten_pin_1thread": "CPU [0-9]+"' cat "$work/pinned.json"
-expect 0 "an unpinned run says so" '"molten_pin_1thread": "off"' "$bench" --molten_threads=1 \
+# The JSON goes to a file of its own: written to /dev/stdout, it went through a
+# second descriptor onto the same file as the console output, each at its own
+# offset, and the console's lines sometimes overwrote it.
+expect 0 "an unpinned run" 'machine/fma' "$bench" --molten_threads=1 \
   --benchmark_filter='^machine/fma/' --benchmark_min_time=0.01 --benchmark_repetitions=1 \
-  --benchmark_out=/dev/stdout --benchmark_out_format=json
+  --benchmark_out="$work/unpinned.json" --benchmark_out_format=json
+expect 0 "its JSON says it is unpinned" '"molten_pin_1thread": "off"' cat "$work/unpinned.json"
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -77,7 +77,13 @@ run() { "$molten" "${run_args[@]}" "$@"; }
 
 started=$(date +%s%N)
 run --out ref >ref.log 2>&1 || { cat ref.log; echo "FAIL: the uninterrupted reference run"; exit 1; }
-echo "reference run: $steps steps in $((($(date +%s%N) - started) / 1000000)) ms"
+ref_ms=$((($(date +%s%N) - started) / 1000000))
+# Kill times fall in the first three quarters of the reference run, at most
+# 0.8 s: with a fixed 0.8 s, a run of 0.5 s on a fast machine finished before
+# its kill in about half the tries, and the check below failed by chance.
+window_ms=$((ref_ms * 3 / 4))
+window_ms=$((window_ms < 50 ? 50 : window_ms > 800 ? 800 : window_ms))
+echo "reference run: $steps steps in $ref_ms ms; kills within the first $window_ms ms of a run"
 (cd ref && find checkpoints frames -type f -print0 | xargs -0 sha256sum) >ref.sums
 
 # Every checkpoint and frame under its final name written since the marker was
@@ -105,8 +111,8 @@ for ((k = 1; k <= kills; k++)); do
   # Not through run(): $! must be molten itself, not a subshell around it.
   "$molten" "${run_args[@]}" --out "$chain" "${resume[@]}" >kill.log 2>&1 &
   pid=$!
-  # Up to 0.8 s: the start, the build, a resume, and writes of every kind are all hit.
-  sleep "$(printf '0.%03d' $((RANDOM % 800)))"
+  # The start, the build, a resume, and writes of every kind are all hit.
+  sleep "$(printf '0.%03d' $((RANDOM % window_ms)))"
   kill -KILL "$pid" 2>/dev/null
   wait "$pid" 2>/dev/null  # no "Killed" notice from the shell
   rc=$?
