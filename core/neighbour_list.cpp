@@ -68,9 +68,19 @@ void NeighbourList::build(ParticleStore& store, const Box& box) {
     store.permute(grid_.cell_order());
   }
   build_lists(store.x.data(), store.y.data(), store.z.data(), n, store.id.data(), box);
-  x0_.assign(store.x.begin(), store.x.end());
-  y0_.assign(store.y.begin(), store.y.end());
-  z0_.assign(store.z.begin(), store.z.end());
+  // The positions at this build, copied on the team: three serial copies were
+  // a few per cent of a two-thread build at 256,000 particles.
+  x0_.resize(n);
+  y0_.resize(n);
+  z0_.resize(n);
+  const double *x = store.x.data(), *y = store.y.data(), *z = store.z.data();
+  double *x0 = x0_.data(), *y0 = y0_.data(), *z0 = z0_.data();
+#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    x0[i] = x[i];
+    y0[i] = y[i];
+    z0[i] = z[i];
+  }
   ++builds_;
 }
 
