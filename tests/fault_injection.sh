@@ -13,7 +13,8 @@
 #    exit 3 with a message naming the file and the system's reason, and
 #    nothing partial left under a final name, nor temporaries.
 #
-# FAULT_SEED=<n> replays the kill times of an earlier run (each run prints its seed).
+# FAULT_SEED=<n> FAULT_WINDOW_MS=<ms> replay the kill times of an earlier run (each
+# run prints both: the window follows the reference run's time on its machine).
 set -u
 molten=$1
 kills=${3:-25}
@@ -38,7 +39,7 @@ check() {  # check DESCRIPTION TEST-COMMAND...
   shift
   if "$@"; then ok "$what"; else fail "$what"; fi
 }
-echo "seed $seed (FAULT_SEED=$seed replays these kill times)"
+echo "seed $seed"
 
 # A block dropped onto a hot plate: mechanics, heat and list rebuilds all run,
 # so a resume that lost any state would drift from the reference.
@@ -78,12 +79,17 @@ run() { "$molten" "${run_args[@]}" "$@"; }
 started=$(date +%s%N)
 run --out ref >ref.log 2>&1 || { cat ref.log; echo "FAIL: the uninterrupted reference run"; exit 1; }
 ref_ms=$((($(date +%s%N) - started) / 1000000))
-# Kill times fall in the first three quarters of the reference run, at most
-# 0.8 s: with a fixed 0.8 s, a run of 0.5 s on a fast machine finished before
+# Kill times fall in the first three quarters of the reference run, from 50
+# ms to 0.8 s: with a fixed 0.8 s, a run of 0.5 s on a fast machine finished before
 # its kill in about half the tries, and the check below failed by chance.
 window_ms=$((ref_ms * 3 / 4))
-window_ms=$((window_ms < 50 ? 50 : window_ms > 800 ? 800 : window_ms))
+window_ms=${FAULT_WINDOW_MS:-$((window_ms < 50 ? 50 : window_ms > 800 ? 800 : window_ms))}
+if ! [[ $window_ms =~ ^[0-9]+$ ]] || [ "$window_ms" -lt 1 ] || [ "$window_ms" -gt 999 ]; then
+  echo "FAIL: FAULT_WINDOW_MS=$window_ms: give a whole number of milliseconds from 1 to 999"
+  exit 1
+fi
 echo "reference run: $steps steps in $ref_ms ms; kills within the first $window_ms ms of a run"
+echo "FAULT_SEED=$seed FAULT_WINDOW_MS=$window_ms replays these kill times"
 (cd ref && find checkpoints frames -type f -print0 | xargs -0 sha256sum) >ref.sums
 
 # Every checkpoint and frame under its final name written since the marker was
