@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdlib>
@@ -100,9 +101,9 @@ void NeighbourList::restore(const ParticleStore& store, const Box& box, std::vec
 
 namespace {
 
-// Particles per block of the list build: the unit of dynamic scheduling, small
-// enough to balance clustered systems, large enough that a block's rows fill
-// whole pages of its thread's buffer.
+// Particles per block of the list build: the unit the threads take (from
+// either end, BlockClaims), small enough to balance clustered systems, large
+// enough that a block's rows fill whole pages of its thread's buffer.
 constexpr std::size_t kBlock = 512;
 // The scan runs over a range in whole passes of this many lanes, masking those
 // past its end: two registers of eight doubles, under AVX-512 and in the
@@ -262,25 +263,72 @@ constexpr int kStencilSlots = 32;
 // on two threads a third of its speed (docs/performance.md).
 class alignas(kCacheLine) RowBuffer {
  public:
-  // Room for `extra` more entries past size().
+  // Rows written straight into `storage` (the list's own, `capacity` entries)
+  // until they outgrow it, then into fresh memory like any other buffer.
+  void borrow(std::uint32_t* storage, std::size_t capacity) {
+    base_ = storage;
+    capacity_ = capacity;
+    reserved_ = capacity;
+  }
+  void begin_block() { block_ = size_; }
+  // Room for `extra` more entries past the current block's rows. When they do
+  // not fit, the block moves to a new segment as large as all before it (the
+  // buffer doubles); the blocks before it stay where they are, uncopied.
   std::uint32_t* reserve_tail(std::size_t extra) {
     if (size_ + extra > capacity_) {
-      const std::size_t capacity = std::max(2 * capacity_, size_ + extra);
-      Scratch<std::uint32_t> fresh = scratch<std::uint32_t>(capacity);
-      std::copy_n(data_.get(), size_, fresh.get());
-      data_ = std::move(fresh);
+      const std::size_t kept = size_ - block_;
+      const std::size_t capacity = std::max(reserved_, kept + extra);
+      reserved_ += capacity;
+      segments_.push_back(scratch<std::uint32_t>(capacity));
+      std::copy_n(base_ + block_, kept, segments_.back().get());
+      base_ = segments_.back().get();
       capacity_ = capacity;
+      size_ = kept;
+      block_ = 0;
     }
-    return data_.get() + size_;
+    return base_ + size_;
   }
   void advance(std::size_t count) { size_ += count; }
-  [[nodiscard]] std::size_t size() const { return size_; }
-  [[nodiscard]] const std::uint32_t* data() const { return data_.get(); }
+  // The current block's rows, contiguous.
+  [[nodiscard]] const std::uint32_t* block_rows() const { return base_ + block_; }
+  [[nodiscard]] std::size_t block_entries() const { return size_ - block_; }
 
  private:
-  Scratch<std::uint32_t> data_;
-  std::size_t size_ = 0;
-  std::size_t capacity_ = 0;
+  std::uint32_t* base_ = nullptr;
+  std::size_t size_ = 0;   // entries in the current segment
+  std::size_t block_ = 0;  // where the current block starts in it
+  std::size_t capacity_ = 0;  // of the current segment
+  std::size_t reserved_ = 0;  // of all segments, the borrowed storage included
+  std::vector<Scratch<std::uint32_t>> segments_;
+};
+
+// Entries of the list's storage past its rows, for the scan's reservation on
+// thread 0's last rows (a row's candidates plus kScanLanes; 318 on the
+// lattice): without it a rebuild on one thread ran out of the storage there,
+// and the new segment's fresh pages made it 5 % slower at 32,000 particles.
+constexpr std::size_t kRowSlack = 4096;
+
+// The blocks not yet scanned, [front, back), in one word so that taking one
+// from either end is a single compare-and-swap. Thread 0 takes them in order
+// from the front, the others from the back, until the two ends meet.
+class BlockClaims {
+ public:
+  explicit BlockClaims(std::size_t blocks) : unclaimed_(std::uint64_t{blocks} << 32) {}
+  // The block taken, or `none` when every block is taken.
+  std::size_t take(bool from_front, std::size_t none) {
+    std::uint64_t s = unclaimed_.load(std::memory_order_relaxed);
+    for (;;) {
+      const std::uint64_t front = s & 0xffffffffu, back = s >> 32;
+      if (front >= back) return none;
+      const std::uint64_t next = from_front ? s + 1 : s - (std::uint64_t{1} << 32);
+      if (unclaimed_.compare_exchange_weak(s, next, std::memory_order_relaxed)) {
+        return static_cast<std::size_t>(from_front ? front : back - 1);
+      }
+    }
+  }
+
+ private:
+  std::atomic<std::uint64_t> unclaimed_;
 };
 
 }  // namespace
@@ -369,18 +417,28 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // One scan. Each row lists i's candidates in stencil order, ascending index
   // within a cell (the order the cell-ordered arrays hold them in), so a row
   // depends only on the positions, never on the blocks or the threads. Rows go
-  // to per-thread buffers; counts to offsets_[i + 1].
+  // to per-thread buffers; counts to offsets_[i + 1]. Thread 0 takes the
+  // blocks in order from the front and writes its rows straight into the
+  // list's storage from the last build, which nothing reads during a build:
+  // where the list still fits it, those rows are already in place, and are
+  // neither copied nor written to fresh pages (on two threads, about half).
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  // Sized from the last build's list so that a rebuild seldom regrows them.
+  const std::size_t previous = indices_.size();
+  indices_.resize(indices_.capacity());  // no zero-fill (UninitialisedAllocator)
   std::vector<RowBuffer> buffers(static_cast<std::size_t>(omp_get_max_threads()));
-  for (RowBuffer& rows : buffers) rows.reserve_tail(indices_.size() / buffers.size() + indices_.size() / 16);
-  std::vector<int> block_thread(blocks);
-  std::vector<std::size_t> block_start(blocks), block_base(blocks + 1, 0);
+  buffers[0].borrow(indices_.data(), indices_.size());
+  // Sized from the last build's list so that a rebuild seldom regrows them.
+  for (std::size_t t = 1; t < buffers.size(); ++t) buffers[t].reserve_tail(previous / buffers.size() + previous / 16);
+  std::vector<const std::uint32_t*> block_rows(blocks);
+  std::vector<std::size_t> block_base(blocks + 1, 0);
+  BlockClaims claims(blocks);
+  std::size_t front_blocks = 0;  // thread 0's: blocks [0, front_blocks)
   offsets_.assign(n + 1, 0);
   wraps_.resize(n);
 #pragma omp parallel
   {
-    RowBuffer& rows = buffers[static_cast<std::size_t>(omp_get_thread_num())];
+    const int thread = omp_get_thread_num();
+    RowBuffer& rows = buffers[static_cast<std::size_t>(thread)];
     // The stencil of i's cell, one slot per cell: its box and where its
     // particles lie in the cell-ordered arrays. Adjacent cells of the sorted
     // stencil merge into one range (a row of the grid is three cells): a range
@@ -392,10 +450,9 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
     int nranges = 0;
     std::size_t candidates = 0;
     std::uint32_t ranges_cell = UINT32_MAX;
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t b = 0; b < blocks; ++b) {
-      block_thread[b] = omp_get_thread_num();
-      block_start[b] = rows.size();
+    for (std::size_t b; (b = claims.take(thread == 0, blocks)) < blocks;) {
+      if (thread == 0) front_blocks = b + 1;
+      rows.begin_block();
       const std::size_t last = std::min(n, (b + 1) * kBlock);
       for (std::size_t i = b * kBlock; i < last; ++i) {
         const std::uint32_t c = grid_.cell_of(i);
@@ -457,23 +514,36 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
         offsets_[i + 1] = count;
         wraps_[i] = static_cast<std::uint8_t>(wrap);
       }
-      block_base[b + 1] = rows.size() - block_start[b];
+      block_rows[b] = rows.block_rows();
+      block_base[b + 1] = rows.block_entries();
     }
   }
   for (std::size_t b = 0; b < blocks; ++b) block_base[b + 1] += block_base[b];
   const std::size_t total = block_base[blocks];
 
-  // Exact storage, reused while it fits with at most 1/16 unused (std::vector's
-  // own growth doubled it at the first growth). A list that outgrew its storage
-  // gets 1/32 headroom, so that a slowly growing list reallocates rarely.
+  // Exact storage plus kRowSlack, reused while it fits with at most 1/16 more
+  // unused (std::vector's own growth doubled it at the first growth). A list
+  // that outgrew its storage gets 1/32 headroom, so that a slowly growing list
+  // reallocates rarely.
   const std::size_t capacity = indices_.capacity();
-  if (total > capacity || capacity - total > total / 16) {
-    decltype(indices_)().swap(indices_);  // the old rows go before the new ones come
-    indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0));
+  // Thread 0's first block is in the old storage unless its rows outgrew it
+  // there; its later blocks then are not.
+  const bool reads_old = front_blocks > 0 && block_rows[0] == indices_.data();
+  decltype(indices_) old;
+  if (total > capacity || capacity - total > total / 16 + kRowSlack) {
+    // The old rows go before the new ones come, unless thread 0's are among
+    // them: then they go once copied.
+    if (reads_old) {
+      old.swap(indices_);
+    } else {
+      decltype(indices_)().swap(indices_);
+    }
+    indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0) + kRowSlack);
     advise_huge_pages(indices_.data(), indices_.capacity() * sizeof(std::uint32_t));
   }
-  // No zero-fill (UninitialisedAllocator): the loop below writes [0, total),
-  // and is the first touch of fresh pages, spread over the team.
+  // No zero-fill (UninitialisedAllocator): the loop below writes [0, total)
+  // but for thread 0's blocks already there, and is the first touch of fresh
+  // pages, spread over the team.
   indices_.resize(total);
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
@@ -483,8 +553,8 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
       offset += offsets_[i + 1];
       offsets_[i + 1] = offset;
     }
-    const RowBuffer& rows = buffers[static_cast<std::size_t>(block_thread[b])];
-    std::copy_n(rows.data() + block_start[b], block_base[b + 1] - block_base[b], indices_.data() + block_base[b]);
+    std::uint32_t* const to = indices_.data() + block_base[b];
+    if (block_rows[b] != to) std::copy_n(block_rows[b], block_base[b + 1] - block_base[b], to);
   }
 }
 

@@ -253,5 +253,40 @@ TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
   }
 }
 
+TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
+  // Thread 0 writes its rows into the storage of the previous build. Rebuilds
+  // that grow the list past that storage (the cloud contracts), reuse it (the
+  // same positions again) and shrink it by more than 1/16 (back to the start)
+  // must each give a fresh list's rows, entry for entry, at any thread count.
+  const System s = testing::random_cloud(3000, 14.0);
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    ParticleStore store = s.store;
+    NeighbourList list(std::sqrt(3.0), {0.2, 0});
+    list.build(store, s.box);
+    const std::size_t sparse_entries = list.pair_entries();
+    for (const double scale : {0.9, 0.9, 1.0}) {
+      for (std::size_t i = 0; i < store.size(); ++i) {
+        store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
+        store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
+        store.z[i] = 7.0 + scale * (s.store.z[i] - 7.0);
+      }
+      list.build(store, s.box);
+      NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
+      fresh.build(store, s.box);
+      ASSERT_EQ(list.pair_entries(), fresh.pair_entries()) << threads << " threads, scale " << scale;
+      for (std::size_t i = 0; i < store.size(); ++i) {
+        ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
+            << threads << " threads, scale " << scale << ", row " << i;
+      }
+      if (scale < 1.0) {
+        EXPECT_GT(list.pair_entries(), sparse_entries + sparse_entries / 16);
+      }
+    }
+  }
+  omp_set_num_threads(saved);
+}
+
 }  // namespace
 }  // namespace molten
