@@ -19,6 +19,15 @@ set -u
 molten=$1
 kills=${3:-25}
 seed=${FAULT_SEED:-$$}
+# A replay's values are checked before anything runs.
+if ! [[ $seed =~ ^(0|[1-9][0-9]{0,17})$ ]]; then
+  echo "FAIL: FAULT_SEED=$seed: give a whole number, without leading zeros"
+  exit 1
+fi
+if [ -n "${FAULT_WINDOW_MS:-}" ] && ! [[ $FAULT_WINDOW_MS =~ ^[1-9][0-9]{0,2}$ ]]; then
+  echo "FAIL: FAULT_WINDOW_MS=$FAULT_WINDOW_MS: give a whole number of milliseconds from 1 to 999, without leading zeros"
+  exit 1
+fi
 RANDOM=$seed
 # In memory where possible: fsync there costs nothing, so the run's speed and
 # the spread of kill times do not depend on how busy the disk is.
@@ -84,10 +93,6 @@ ref_ms=$((($(date +%s%N) - started) / 1000000))
 # its kill in about half the tries, and the check below failed by chance.
 window_ms=$((ref_ms * 3 / 4))
 window_ms=${FAULT_WINDOW_MS:-$((window_ms < 50 ? 50 : window_ms > 800 ? 800 : window_ms))}
-if ! [[ $window_ms =~ ^[0-9]+$ ]] || [ "$window_ms" -lt 1 ] || [ "$window_ms" -gt 999 ]; then
-  echo "FAIL: FAULT_WINDOW_MS=$window_ms: give a whole number of milliseconds from 1 to 999"
-  exit 1
-fi
 echo "reference run: $steps steps in $ref_ms ms; kills within the first $window_ms ms of a run"
 echo "FAULT_SEED=$seed FAULT_WINDOW_MS=$window_ms replays these kill times"
 (cd ref && find checkpoints frames -type f -print0 | xargs -0 sha256sum) >ref.sums
