@@ -303,7 +303,7 @@ class alignas(kCacheLine) RowBuffer {
 };
 
 // Entries of the list's storage past its rows, for the scan's reservation on
-// thread 0's last rows (a row's candidates plus kScanLanes; 318 on the
+// thread 0's last rows (a row's candidates plus kScanLanes: 318 + 16 on the
 // lattice): without it a rebuild on one thread ran out of the storage there,
 // and the new segment's fresh pages made it 5 % slower at 32,000 particles.
 constexpr std::size_t kRowSlack = 4096;
@@ -424,9 +424,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // neither copied nor written to fresh pages (on two threads, about half).
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   const std::size_t previous = indices_.size();
-  indices_.resize(indices_.capacity());  // no zero-fill (UninitialisedAllocator)
   std::vector<RowBuffer> buffers(static_cast<std::size_t>(omp_get_max_threads()));
-  buffers[0].borrow(indices_.data(), indices_.size());
   // Sized from the last build's list so that a rebuild seldom regrows them.
   for (std::size_t t = 1; t < buffers.size(); ++t) buffers[t].reserve_tail(previous / buffers.size() + previous / 16);
   std::vector<const std::uint32_t*> block_rows(blocks);
@@ -435,6 +433,9 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   std::size_t front_blocks = 0;  // thread 0's: blocks [0, front_blocks)
   offsets_.assign(n + 1, 0);
   wraps_.resize(n);
+  // Last, after every allocation that may throw before the scan.
+  indices_.resize(indices_.capacity());  // no zero-fill (UninitialisedAllocator)
+  buffers[0].borrow(indices_.data(), indices_.size());
 #pragma omp parallel
   {
     const int thread = omp_get_thread_num();
@@ -522,8 +523,8 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   const std::size_t total = block_base[blocks];
 
   // Exact storage plus kRowSlack, reused while it fits with at most 1/16 more
-  // unused (std::vector's own growth doubled it at the first growth). A list
-  // that outgrew its storage gets 1/32 headroom, so that a slowly growing list
+  // unused, so that a list that shrank gives its memory back. A list that
+  // outgrew its storage gets 1/32 headroom, so that a slowly growing list
   // reallocates rarely.
   const std::size_t capacity = indices_.capacity();
   // Thread 0's first block is in the old storage unless its rows outgrew it

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/neighbour_list.hpp"
 #include "kernels/reference/brute_force_neighbours.hpp"
@@ -258,30 +259,48 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
   // that grow the list past that storage (the cloud contracts), reuse it (the
   // same positions again) and shrink it by more than 1/16 (back to the start)
   // must each give a fresh list's rows, entry for entry, at any thread count.
-  const System s = testing::random_cloud(3000, 14.0);
+  // 400 particles are one block, which outgrows the storage within the block.
+  struct Case {
+    std::size_t particles;
+    double contracted;
+  };
   const int saved = omp_get_max_threads();
-  for (const int threads : {1, 2, 3}) {
-    omp_set_num_threads(threads);
-    ParticleStore store = s.store;
-    NeighbourList list(std::sqrt(3.0), {0.2, 0});
-    list.build(store, s.box);
-    const std::size_t sparse_entries = list.pair_entries();
-    for (const double scale : {0.9, 0.9, 1.0}) {
-      for (std::size_t i = 0; i < store.size(); ++i) {
-        store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
-        store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
-        store.z[i] = 7.0 + scale * (s.store.z[i] - 7.0);
-      }
+  for (const Case c : {Case{3000, 0.9}, Case{400, 0.5}}) {
+    const System s = testing::random_cloud(c.particles, 14.0);
+    for (const int threads : {1, 2, 3}) {
+      omp_set_num_threads(threads);
+      ParticleStore store = s.store;
+      NeighbourList list(std::sqrt(3.0), {0.2, 0});
       list.build(store, s.box);
-      NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
-      fresh.build(store, s.box);
-      ASSERT_EQ(list.pair_entries(), fresh.pair_entries()) << threads << " threads, scale " << scale;
-      for (std::size_t i = 0; i < store.size(); ++i) {
-        ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
-            << threads << " threads, scale " << scale << ", row " << i;
-      }
-      if (scale < 1.0) {
-        EXPECT_GT(list.pair_entries(), sparse_entries + sparse_entries / 16);
+      std::size_t last_bytes = list.bytes();
+      bool again = false;
+      for (const double scale : {c.contracted, c.contracted, 1.0}) {
+        for (std::size_t i = 0; i < store.size(); ++i) {
+          store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
+          store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
+          store.z[i] = 7.0 + scale * (s.store.z[i] - 7.0);
+        }
+        list.build(store, s.box);
+        NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
+        fresh.build(store, s.box);
+        const std::string where = std::to_string(c.particles) + " particles, " + std::to_string(threads) +
+                                  " threads, scale " + std::to_string(scale);
+        ASSERT_EQ(list.pair_entries(), fresh.pair_entries()) << where;
+        for (std::size_t i = 0; i < store.size(); ++i) {
+          ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
+              << where << ", row " << i;
+        }
+        // The first contraction outgrows the storage, the second reuses it,
+        // the way back shrinks it.
+        if (scale == 1.0) {
+          EXPECT_LT(list.bytes(), last_bytes) << where;
+        } else if (again) {
+          EXPECT_EQ(list.bytes(), last_bytes) << where;
+        } else {
+          EXPECT_GT(list.bytes(), last_bytes) << where;
+        }
+        again = scale < 1.0;
+        last_bytes = list.bytes();
       }
     }
   }
