@@ -230,8 +230,8 @@ std::size_t scan_range(const Candidates& c, std::size_t lo, std::size_t hi, cons
 // the benchmark VM, a 2 MiB page 50 times less per byte (docs/performance.md).
 // Below that, plain heap memory, which malloc hands back from build to build
 // (glibc raises its mmap threshold past such a buffer once one is freed):
-// rounded up to a huge page, each of a small scene's six buffers faulted in
-// and zeroed 2 MiB at every build.
+// rounded up to a huge page, each of a small scene's buffers faulted in and
+// zeroed 2 MiB at every build.
 struct FreeDeleter {
   void operator()(void* p) const { std::free(p); }
 };
@@ -264,11 +264,13 @@ constexpr int kStencilSlots = 32;
 class alignas(kCacheLine) RowBuffer {
  public:
   // Rows written straight into `storage` (the list's own, `capacity` entries)
-  // until they outgrow it, then into fresh memory like any other buffer.
+  // until they outgrow it, then into fresh memory like any other buffer. The
+  // storage does not count towards the segments' doubling: the rows that
+  // outgrow it are few on a rebuild, and a segment the size of the whole list
+  // would be allocated for them.
   void borrow(std::uint32_t* storage, std::size_t capacity) {
     base_ = storage;
     capacity_ = capacity;
-    reserved_ = capacity;
   }
   void begin_block() { block_ = size_; }
   // Room for `extra` more entries past the current block's rows. When they do
@@ -298,7 +300,7 @@ class alignas(kCacheLine) RowBuffer {
   std::size_t size_ = 0;   // entries in the current segment
   std::size_t block_ = 0;  // where the current block starts in it
   std::size_t capacity_ = 0;  // of the current segment
-  std::size_t reserved_ = 0;  // of all segments, the borrowed storage included
+  std::size_t reserved_ = 0;  // of all segments
   std::vector<Scratch<std::uint32_t>> segments_;
 };
 
@@ -420,8 +422,9 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // to per-thread buffers; counts to offsets_[i + 1]. Thread 0 takes the
   // blocks in order from the front and writes its rows straight into the
   // list's storage from the last build, which nothing reads during a build:
-  // where the list still fits it, those rows are already in place, and are
-  // neither copied nor written to fresh pages (on two threads, about half).
+  // where the list keeps that storage (below) and thread 0's rows fit it,
+  // they are already in place, and are neither copied nor written to fresh
+  // pages (on two threads, about half the rows).
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   const std::size_t previous = indices_.size();
   std::vector<RowBuffer> buffers(static_cast<std::size_t>(omp_get_max_threads()));
@@ -430,7 +433,6 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   std::vector<const std::uint32_t*> block_rows(blocks);
   std::vector<std::size_t> block_base(blocks + 1, 0);
   BlockClaims claims(blocks);
-  std::size_t front_blocks = 0;  // thread 0's: blocks [0, front_blocks)
   offsets_.assign(n + 1, 0);
   wraps_.resize(n);
   // Last, after every allocation that may throw before the scan.
@@ -452,7 +454,6 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
     std::size_t candidates = 0;
     std::uint32_t ranges_cell = UINT32_MAX;
     for (std::size_t b; (b = claims.take(thread == 0, blocks)) < blocks;) {
-      if (thread == 0) front_blocks = b + 1;
       rows.begin_block();
       const std::size_t last = std::min(n, (b + 1) * kBlock);
       for (std::size_t i = b * kBlock; i < last; ++i) {
@@ -527,9 +528,9 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // outgrew its storage gets 1/32 headroom, so that a slowly growing list
   // reallocates rarely.
   const std::size_t capacity = indices_.capacity();
-  // Thread 0's first block is in the old storage unless its rows outgrew it
-  // there; its later blocks then are not.
-  const bool reads_old = front_blocks > 0 && block_rows[0] == indices_.data();
+  // Only thread 0 writes into the old storage, from block 0 on, until its rows
+  // outgrow it: some block's rows are there exactly when block 0's are.
+  const bool reads_old = blocks > 0 && block_rows[0] == indices_.data();
   decltype(indices_) old;
   if (total > capacity || capacity - total > total / 16 + kRowSlack) {
     // The old rows go before the new ones come, unless thread 0's are among

@@ -79,8 +79,8 @@ class NeighbourList {
   long builds_ = 0;
   CellGrid grid_;
   std::vector<std::size_t> offsets_;
-  // Grows without a zero-fill: build_lists' scan (thread 0's rows, in place)
-  // and its parallel copy (the others') write every entry.
+  // Grows without a zero-fill: build_lists' scan (thread 0's rows that stay
+  // in place) and its parallel copy (all other rows) write every entry.
   std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> indices_;
   std::vector<std::uint8_t> wraps_;    // per row: i near a periodic face at the build, or every row (wraps())
   std::vector<double> x0_, y0_, z0_;   // positions at the last build

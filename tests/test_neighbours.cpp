@@ -257,14 +257,18 @@ TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
 TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
   // Thread 0 writes its rows into the storage of the previous build. Rebuilds
   // that grow the list past that storage (the cloud contracts), reuse it (the
-  // same positions again) and shrink it by more than 1/16 (back to the start)
-  // must each give a fresh list's rows, entry for entry, at any thread count.
-  // 400 particles are one block, which outgrows the storage within the block.
+  // same positions again) and shrink it by more than the list keeps (back to
+  // the start) must each give a fresh list's rows, entry for entry, at any
+  // thread count. 400 particles are one block: on one thread it outgrows the
+  // storage within that block.
   struct Case {
     std::size_t particles;
     double contracted;
   };
-  const int saved = omp_get_max_threads();
+  struct RestoreThreads {  // however the test ends
+    int saved = omp_get_max_threads();
+    ~RestoreThreads() { omp_set_num_threads(saved); }
+  } restore;
   for (const Case c : {Case{3000, 0.9}, Case{400, 0.5}}) {
     const System s = testing::random_cloud(c.particles, 14.0);
     for (const int threads : {1, 2, 3}) {
@@ -304,7 +308,6 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
       }
     }
   }
-  omp_set_num_threads(saved);
 }
 
 }  // namespace
