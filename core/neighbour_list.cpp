@@ -258,7 +258,7 @@ constexpr int kStencilSlots = 32;
 // One thread's rows, appended block after block. Grows without
 // value-initialisation: the scan writes the kept entries only (under AVX-512,
 // whole blocks of 16, the caller's room past them).
-// One cache line each: the threads' buffers sit side by side in a vector, and
+// Cache-line aligned: the threads' buffers sit side by side in a vector, and
 // each writes its size after every row, which on a shared line cost the scan
 // on two threads a third of its speed (docs/performance.md).
 class alignas(kCacheLine) RowBuffer {
@@ -272,43 +272,66 @@ class alignas(kCacheLine) RowBuffer {
     base_ = storage;
     capacity_ = capacity;
   }
-  void begin_block() { block_ = size_; }
-  // Room for `extra` more entries past the current block's rows. When they do
-  // not fit, the block moves to a new segment as large as all before it (the
-  // buffer doubles); the blocks before it stay where they are, uncopied.
-  std::uint32_t* reserve_tail(std::size_t extra) {
-    if (size_ + extra > capacity_) {
-      const std::size_t kept = size_ - block_;
-      const std::size_t capacity = std::max(reserved_, kept + extra);
-      reserved_ += capacity;
-      segments_.push_back(scratch<std::uint32_t>(capacity));
-      std::copy_n(base_ + block_, kept, segments_.back().get());
-      base_ = segments_.back().get();
-      capacity_ = capacity;
-      size_ = kept;
-      block_ = 0;
-    }
-    return base_ + size_;
+  // A first segment of `entries`, before any row.
+  void reserve(std::size_t entries) {
+    if (entries != 0) grow(entries);
   }
-  void advance(std::size_t count) { size_ += count; }
+  void begin_block() { block_ = size_; }
+  // Room for a row of at most `extra` entries past the current block's rows.
+  // Where the segment may not hold that many, the row is scanned into the
+  // staging row and advance() places it once its length is known: a row keeps
+  // far fewer entries than it has candidates (42 of 318 on the lattice), so a
+  // segment, the list's storage above all, is filled to its end before a new
+  // one is taken.
+  std::uint32_t* reserve_tail(std::size_t extra) {
+    if (size_ + extra <= capacity_) {
+      staged_ = 0;
+      return base_ + size_;
+    }
+    if (extra > stage_capacity_) {
+      stage_ = scratch<std::uint32_t>(extra);
+      stage_capacity_ = extra;
+    }
+    staged_ = extra;
+    return stage_.get();
+  }
+  void advance(std::size_t count) {
+    if (staged_ != 0) {
+      if (size_ + count > capacity_) grow(staged_);
+      std::copy_n(stage_.get(), count, base_ + size_);
+    }
+    size_ += count;
+  }
   // The current block's rows, contiguous.
   [[nodiscard]] const std::uint32_t* block_rows() const { return base_ + block_; }
   [[nodiscard]] std::size_t block_entries() const { return size_ - block_; }
 
  private:
+  // A new segment with room for `extra` more entries, as large as all before
+  // it (the buffer doubles). Only the current block's rows move there; the
+  // blocks before it stay where they are, uncopied.
+  void grow(std::size_t extra) {
+    const std::size_t kept = size_ - block_;
+    const std::size_t capacity = std::max(reserved_, kept + extra);
+    reserved_ += capacity;
+    segments_.push_back(scratch<std::uint32_t>(capacity));
+    std::copy_n(base_ + block_, kept, segments_.back().get());
+    base_ = segments_.back().get();
+    capacity_ = capacity;
+    size_ = kept;
+    block_ = 0;
+  }
+
   std::uint32_t* base_ = nullptr;
   std::size_t size_ = 0;   // entries in the current segment
   std::size_t block_ = 0;  // where the current block starts in it
   std::size_t capacity_ = 0;  // of the current segment
   std::size_t reserved_ = 0;  // of all segments
   std::vector<Scratch<std::uint32_t>> segments_;
+  Scratch<std::uint32_t> stage_;
+  std::size_t stage_capacity_ = 0;
+  std::size_t staged_ = 0;  // the staged row's reservation; 0 while rows go in place
 };
-
-// Entries of the list's storage past its rows, for the scan's reservation on
-// thread 0's last rows (a row's candidates plus kScanLanes: 318 + 16 on the
-// lattice): without it a rebuild on one thread ran out of the storage there,
-// and the new segment's fresh pages made it 5 % slower at 32,000 particles.
-constexpr std::size_t kRowSlack = 4096;
 
 // The blocks not yet scanned, [front, back), in one word so that taking one
 // from either end is a single compare-and-swap. Thread 0 takes them in order
@@ -429,11 +452,12 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   const std::size_t previous = indices_.size();
   std::vector<RowBuffer> buffers(static_cast<std::size_t>(omp_get_max_threads()));
   // Sized from the last build's list so that a rebuild seldom regrows them.
-  for (std::size_t t = 1; t < buffers.size(); ++t) buffers[t].reserve_tail(previous / buffers.size() + previous / 16);
+  for (std::size_t t = 1; t < buffers.size(); ++t) buffers[t].reserve(previous / buffers.size() + previous / 16);
   std::vector<const std::uint32_t*> block_rows(blocks);
   std::vector<std::size_t> block_base(blocks + 1, 0);
   BlockClaims claims(blocks);
-  offsets_.assign(n + 1, 0);
+  offsets_.resize(n + 1);  // the scan writes every count but the first
+  offsets_[0] = 0;
   wraps_.resize(n);
   // Last, after every allocation that may throw before the scan.
   indices_.resize(indices_.capacity());  // no zero-fill (UninitialisedAllocator)
@@ -523,7 +547,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   for (std::size_t b = 0; b < blocks; ++b) block_base[b + 1] += block_base[b];
   const std::size_t total = block_base[blocks];
 
-  // Exact storage plus kRowSlack, reused while it fits with at most 1/16 more
+  // Exact storage, reused while it fits with at most 1/16 more
   // unused, so that a list that shrank gives its memory back. A list that
   // outgrew its storage gets 1/32 headroom, so that a slowly growing list
   // reallocates rarely.
@@ -532,7 +556,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // outgrow it: some block's rows are there exactly when block 0's are.
   const bool reads_old = blocks > 0 && block_rows[0] == indices_.data();
   decltype(indices_) old;
-  if (total > capacity || capacity - total > total / 16 + kRowSlack) {
+  if (total > capacity || capacity - total > total / 16) {
     // The old rows go before the new ones come, unless thread 0's are among
     // them: then they go once copied.
     if (reads_old) {
@@ -540,7 +564,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
     } else {
       decltype(indices_)().swap(indices_);
     }
-    indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0) + kRowSlack);
+    indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0));
     advise_huge_pages(indices_.data(), indices_.capacity() * sizeof(std::uint32_t));
   }
   // No zero-fill (UninitialisedAllocator): the loop below writes [0, total)

@@ -257,10 +257,10 @@ TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
 TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
   // Thread 0 writes its rows into the storage of the previous build. Rebuilds
   // that grow the list past that storage (the cloud contracts), reuse it (the
-  // same positions again) and shrink it by more than the list keeps (back to
-  // the start) must each give a fresh list's rows, entry for entry, at any
-  // thread count. 400 particles are one block: on one thread it outgrows the
-  // storage within that block.
+  // same positions again), shrink it by more than the list keeps (back to
+  // the start) and fill it exactly (the start again) must each give a fresh
+  // list's rows, entry for entry, at any thread count. 400 particles are one
+  // block: on one thread it outgrows the storage within that block.
   struct Case {
     std::size_t particles;
     double contracted;
@@ -277,8 +277,8 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
       NeighbourList list(std::sqrt(3.0), {0.2, 0});
       list.build(store, s.box);
       std::size_t last_bytes = list.bytes();
-      bool again = false;
-      for (const double scale : {c.contracted, c.contracted, 1.0}) {
+      double last_scale = 1.0;
+      for (const double scale : {c.contracted, c.contracted, 1.0, 1.0}) {
         for (std::size_t i = 0; i < store.size(); ++i) {
           store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
           store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
@@ -295,15 +295,17 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
               << where << ", row " << i;
         }
         // The first contraction outgrows the storage, the second reuses it,
-        // the way back shrinks it.
-        if (scale == 1.0) {
-          EXPECT_LT(list.bytes(), last_bytes) << where;
-        } else if (again) {
+        // the way back shrinks it to the rows' size, and the same positions
+        // again fill it to its end: the scan reserves more room for the last
+        // rows than is left, so they are staged before they go in place.
+        if (scale == last_scale) {
           EXPECT_EQ(list.bytes(), last_bytes) << where;
+        } else if (scale > last_scale) {
+          EXPECT_LT(list.bytes(), last_bytes) << where;
         } else {
           EXPECT_GT(list.bytes(), last_bytes) << where;
         }
-        again = scale < 1.0;
+        last_scale = scale;
         last_bytes = list.bytes();
       }
     }
