@@ -28,10 +28,10 @@ constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 2 * sizeof(std::uint32_t)  // grid: cell of each particle, cell order
                               + CellGrid::max_cells_per_particle * sizeof(std::size_t);  // cell starts, at the cap
 constexpr double kBond = 2 * sizeof(ParticleId);
-// Room beyond what is used: a list build holds the other threads' new rows
-// beside the list's storage, about two lists at its peak on two threads
-// (docs/data-layout.md), and the bonds' std::vector grows geometrically, to
-// up to twice its size.
+// Room beyond what is used. A rebuild holds the other threads' new rows
+// beside the list's storage, (T - 1)(1/T + 1/16) of a list on T threads (0.56
+// on two), and one list more while the storage is reallocated. The bonds'
+// std::vector grows geometrically, to up to twice its size.
 constexpr double kGrowth = 2.0;
 
 // Particles per unit volume of FCC and HCP, and per unit area of a hexagonal

@@ -277,12 +277,12 @@ class alignas(kCacheLine) RowBuffer {
     if (entries != 0) grow(entries);
   }
   void begin_block() { block_ = size_; }
-  // Room for a row of at most `extra` entries past the current block's rows.
-  // Where the segment may not hold that many, the row is scanned into the
-  // staging row and advance() places it once its length is known: a row keeps
-  // far fewer entries than it has candidates (42 of 318 on the lattice), so a
-  // segment, the list's storage above all, is filled to its end before a new
-  // one is taken.
+  // Room for `extra` entries past the current block's rows: a row's
+  // candidates plus the whole-vector stores' overrun. Where the segment has
+  // less room, the row is scanned into the staging row and advance() places
+  // it once its length is known: a row keeps far fewer entries than it has
+  // candidates (42 of 318 on the lattice), so a segment, the list's storage
+  // above all, is filled to within a row of its end before a new one is taken.
   std::uint32_t* reserve_tail(std::size_t extra) {
     if (size_ + extra <= capacity_) {
       staged_ = 0;
@@ -456,8 +456,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   std::vector<const std::uint32_t*> block_rows(blocks);
   std::vector<std::size_t> block_base(blocks + 1, 0);
   BlockClaims claims(blocks);
-  offsets_.resize(n + 1);  // the scan writes every count but the first
-  offsets_[0] = 0;
+  offsets_.assign(n + 1, 0);
   wraps_.resize(n);
   // Last, after every allocation that may throw before the scan.
   indices_.resize(indices_.capacity());  // no zero-fill (UninitialisedAllocator)
@@ -547,10 +546,10 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   for (std::size_t b = 0; b < blocks; ++b) block_base[b + 1] += block_base[b];
   const std::size_t total = block_base[blocks];
 
-  // Exact storage, reused while it fits with at most 1/16 more
-  // unused, so that a list that shrank gives its memory back. A list that
-  // outgrew its storage gets 1/32 headroom, so that a slowly growing list
-  // reallocates rarely.
+  // Exact storage, reused while it fits with at most 1/16 more unused, so
+  // that a list that shrank gives its memory back. A list that outgrew its
+  // storage gets 1/32 headroom, so that a slowly growing list reallocates
+  // rarely.
   const std::size_t capacity = indices_.capacity();
   // Only thread 0 writes into the old storage, from block 0 on, until its rows
   // outgrow it: some block's rows are there exactly when block 0's are.

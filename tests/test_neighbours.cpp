@@ -296,8 +296,8 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
         }
         // The first contraction outgrows the storage, the second reuses it,
         // the way back shrinks it to the rows' size, and the same positions
-        // again fill it to its end: the scan reserves more room for the last
-        // rows than is left, so they are staged before they go in place.
+        // again fill it exactly: there the scan's reservation for the last
+        // rows exceeds the room left, and they go through the staging row.
         if (scale == last_scale) {
           EXPECT_EQ(list.bytes(), last_bytes) << where;
         } else if (scale > last_scale) {
