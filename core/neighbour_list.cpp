@@ -225,38 +225,35 @@ std::size_t scan_range(const Candidates& c, std::size_t lo, std::size_t hi, cons
 }
 #endif
 
-// Uninitialised memory for one build. From a huge page up it is allocated
-// on transparent huge pages where the kernel offers them: the build's scratch
-// is fresh memory every time, and faulting in a fresh 4 KiB page took 59 us on
-// the benchmark VM, a 2 MiB page 50 times less per byte (docs/performance.md).
-// Below that, plain heap memory, which malloc hands back from build to build
-// (glibc raises its mmap threshold past such a buffer once one is freed):
-// rounded up to a huge page, each of a small scene's buffers faulted in and
-// zeroed 2 MiB at every build.
-// `Recurs::yes` marks a buffer that the next build asks for again at about the
-// same size (the other threads' first segments): it is a plain malloc of the
-// bytes plus the alignment, aligned here and freed whole, so that glibc hands
-// it back from its heap, already faulted in. glibc serves a request from the
-// heap only below its mmap threshold, which it raises to the size of the
-// largest mapped block freed, and an aligned_alloc'd block gives back 2 MiB
-// less than the next such request asks for: each build mapped and cleared it
-// afresh (docs/performance.md). Not for segments of growing sizes, which
-// fragment the heap (a fresh build at 256k was 19 % slower so).
-enum class Recurs : bool { no, yes };
+// Uninitialised memory for a build. From a huge page up it is aligned to one
+// and goes on transparent huge pages where the kernel offers them: faulting in
+// a fresh 4 KiB page took 59 us on the benchmark VM, a 2 MiB page 50 times less
+// per byte (docs/performance.md). Below that, it comes from the heap (rounded
+// up to a huge page, each of a small scene's buffers was faulted in and zeroed
+// 2 MiB at every build).
+// A `Recurring::yes` buffer, asked for again at about the same size by the
+// next build (the other threads' first segments), is a plain malloc aligned by
+// hand and freed whole: glibc then serves the next request from its heap,
+// already faulted in. An aligned_alloc'd block is freed short of its alignment
+// lead, so it never raised glibc's mmap threshold past the next such request,
+// and each build mapped and cleared it afresh (docs/performance.md).
+enum class Recurring : bool { no, yes };
+// Frees what the allocation returned, not the pointer it is handed: a Scratch
+// is made only by scratch() below.
 struct FreeDeleter {
-  void* block = nullptr;  // what the allocation returned
+  void* block = nullptr;
   void operator()(void*) const { std::free(block); }
 };
 template <class T>
 using Scratch = std::unique_ptr<T[], FreeDeleter>;
 
 template <class T>
-Scratch<T> scratch(std::size_t n, Recurs recurs = Recurs::no) {
+Scratch<T> scratch(std::size_t n, Recurring recurring = Recurring::no) {
   constexpr std::size_t kHugePage = std::size_t{2} << 20;
   const std::size_t used = std::max<std::size_t>(n * sizeof(T), 1);
   const std::size_t align = used < kHugePage ? kColumnAlignment : kHugePage;
   const std::size_t bytes = (used + align - 1) / align * align;
-  void* const block = recurs == Recurs::yes ? std::malloc(bytes + align - 1) : std::aligned_alloc(align, bytes);
+  void* const block = recurring == Recurring::yes ? std::malloc(bytes + align - 1) : std::aligned_alloc(align, bytes);
   if (block == nullptr) throw std::bad_alloc();
   void* const p = reinterpret_cast<void*>((reinterpret_cast<std::uintptr_t>(block) + align - 1) & ~(align - 1));
   if (align == kHugePage) advise_huge_pages(p, bytes);  // a hint: without huge pages the build is only slower
@@ -288,7 +285,7 @@ class alignas(kCacheLine) RowBuffer {
   // A first segment of `entries`, before any row, asked for again at the
   // next build.
   void reserve(std::size_t entries) {
-    if (entries != 0) grow(entries, Recurs::yes);
+    if (entries != 0) grow(entries, Recurring::yes);
   }
   void begin_block() { block_ = size_; }
   // Room for `extra` entries past the current block's rows: a row's
@@ -324,11 +321,11 @@ class alignas(kCacheLine) RowBuffer {
   // A new segment with room for `extra` more entries, as large as all before
   // it (the buffer doubles). Only the current block's rows move there; the
   // blocks before it stay where they are, uncopied.
-  void grow(std::size_t extra, Recurs recurs = Recurs::no) {
+  void grow(std::size_t extra, Recurring recurring = Recurring::no) {
     const std::size_t kept = size_ - block_;
     const std::size_t capacity = std::max(reserved_, kept + extra);
     reserved_ += capacity;
-    segments_.push_back(scratch<std::uint32_t>(capacity, recurs));
+    segments_.push_back(scratch<std::uint32_t>(capacity, recurring));
     std::copy_n(base_ + block_, kept, segments_.back().get());
     base_ = segments_.back().get();
     capacity_ = capacity;
