@@ -1,6 +1,7 @@
 #include "info.hpp"
 
 #include <fmt/core.h>
+#include <omp.h>
 
 #include <cmath>
 #include <numbers>
@@ -25,7 +26,7 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
   fmt::print(out, "particles    {}\n", n);
   fmt::print(out, "memory       {:.1f} MiB ({:.0f} bytes per particle: store and neighbour lists)\n",
              per_particle * static_cast<double>(n) / (1024.0 * 1024.0), per_particle);
-  const MemoryEstimate estimate = estimate_memory(scene);
+  const MemoryEstimate estimate = estimate_memory(scene, omp_get_max_threads());
   fmt::print(out, "estimate     {} at the peak, the figure checked against --memory-limit (store {}, lists {}, "
                   "analysis {}, checkpoint and build copies {}; {:.0f} neighbours per particle)\n",
              format_bytes(estimate.total()), format_bytes(estimate.store), format_bytes(estimate.neighbours),

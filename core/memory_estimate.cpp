@@ -28,11 +28,12 @@ constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 2 * sizeof(std::uint32_t)  // grid: cell of each particle, cell order
                               + CellGrid::max_cells_per_particle * sizeof(std::size_t);  // cell starts, at the cap
 constexpr double kBond = 2 * sizeof(ParticleId);
-// Room beyond what is used. A rebuild holds the other threads' new rows
-// beside the list's storage, (T - 1)(1/T + 1/16) of a list on T threads (0.56
-// on two), and one list more while the storage is reallocated. The bonds'
-// std::vector grows geometrically, to up to twice its size.
-constexpr double kGrowth = 2.0;
+// Lists' indices at a rebuild's peak, on T threads: one that reallocates the
+// storage holds the old storage, the new one and the other threads' new rows,
+// (T - 1)/T of a list written (their segments reserve more, untouched).
+double list_peak(int threads) { return 2.0 + (threads - 1.0) / threads; }
+// The bonds' std::vector grows geometrically, to up to twice its size.
+constexpr double kBondGrowth = 2.0;
 
 // Particles per unit volume of FCC and HCP, and per unit area of a hexagonal
 // sheet, with nearest neighbours at r_o = 1.
@@ -96,7 +97,7 @@ std::optional<std::uint64_t> cgroup_room() {
 
 }  // namespace
 
-MemoryEstimate estimate_memory(const scene::Scene& scene) {
+MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
   double particles = 0.0, sheet_particles = 0.0, block = 0.0;
   for (const scene::Body& b : scene.bodies) {
     const double n = body_particles(scene, b);
@@ -120,8 +121,9 @@ MemoryEstimate estimate_memory(const scene::Scene& scene) {
   const double store =
       kStoreColumns +
       (scene.path == Path::parallel && scene.integrator.precision == Precision::fp64 ? kPairRecords : 0.0);
-  const double list = kListFixed + kGrowth * sizeof(std::uint32_t) * e.neighbours_per_particle;
-  const double analysis = kGrowth * kBond * bonds + sizeof(double);
+  const double list =
+      kListFixed + list_peak(std::max(threads, 1)) * sizeof(std::uint32_t) * e.neighbours_per_particle;
+  const double analysis = kBondGrowth * kBond * bonds + sizeof(double);
   // A checkpoint write holds the run state (a store copy and the built
   // positions), the writer's own copy of the store and the serialised payload.
   const double checkpoint = 3.0 * store + 2.0 * 3.0 * sizeof(double);

@@ -31,8 +31,10 @@ struct MemoryEstimate {
   [[nodiscard]] std::uint64_t total() const { return store + neighbours + analysis + checkpoint; }
 };
 
-// Throws scene::SceneError (as building would) for a body whose data file is unreadable.
-MemoryEstimate estimate_memory(const scene::Scene& scene);
+// `threads`: the OpenMP threads the run builds its lists on; a rebuild's peak
+// grows with them. Throws scene::SceneError (as building would) for a body
+// whose data file is unreadable.
+MemoryEstimate estimate_memory(const scene::Scene& scene, int threads);
 
 struct MemoryLimit {
   std::uint64_t bytes = 0;

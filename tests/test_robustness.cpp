@@ -2,6 +2,7 @@
 // holds, the size parser behind --memory-limit, and the refusal message.
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <string>
 
@@ -44,7 +45,7 @@ std::uint64_t measured(const scene::Scene& s) {
 }
 
 void expect_estimate_bounds(const scene::Scene& s) {
-  const MemoryEstimate e = estimate_memory(s);
+  const MemoryEstimate e = estimate_memory(s, omp_get_max_threads());
   const double count = static_cast<double>(scene::count_particles(s));
   // Exact for lattice blocks and sheets, the volume times the density for spheres.
   EXPECT_NEAR(static_cast<double>(e.particles), count, 0.06 * count) << s.name;
@@ -73,23 +74,35 @@ TEST(MemoryEstimate, CountsPairRecordsOnTheParallelPathOnly) {
   reference.path = Path::reference;
   expect_estimate_bounds(parallel);
   expect_estimate_bounds(reference);
-  const MemoryEstimate p = estimate_memory(parallel), r = estimate_memory(reference);
+  const MemoryEstimate p = estimate_memory(parallel, 2), r = estimate_memory(reference, 2);
   EXPECT_EQ(p.store - r.store, 32u * p.particles);
 }
 
 TEST(MemoryEstimate, GrowsWithTheCubeOfTheScale) {
   scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
-  const MemoryEstimate one = estimate_memory(s);
+  const MemoryEstimate one = estimate_memory(s, 2);
   scene::scale_scene(s, 10);
-  const MemoryEstimate ten = estimate_memory(s);
+  const MemoryEstimate ten = estimate_memory(s, 2);
   EXPECT_EQ(ten.particles, 1000 * one.particles);
   EXPECT_NEAR(static_cast<double>(ten.total()), 1000.0 * static_cast<double>(one.total()),
               1e-6 * static_cast<double>(ten.total()));
 }
 
+TEST(MemoryEstimate, ListsPeakGrowsWithTheThreads) {
+  // A rebuild that reallocates the storage holds the old and the new storage
+  // and the other threads' rows, (T - 1)/T of a list: 4 bytes per neighbour.
+  const scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
+  const MemoryEstimate one = estimate_memory(s, 1), two = estimate_memory(s, 2), sixteen = estimate_memory(s, 16);
+  const double list = 4.0 * one.neighbours_per_particle * static_cast<double>(one.particles);
+  EXPECT_EQ(two.store, one.store);
+  EXPECT_EQ(two.analysis, one.analysis);
+  EXPECT_NEAR(static_cast<double>(two.neighbours - one.neighbours), list / 2.0, 2.0);
+  EXPECT_NEAR(static_cast<double>(sixteen.neighbours - one.neighbours), list * 15.0 / 16.0, 2.0);
+}
+
 TEST(CheckMemory, RefusesWithTheEstimateAndTheLimit) {
   const scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
-  const MemoryEstimate e = estimate_memory(s);
+  const MemoryEstimate e = estimate_memory(s, 2);
   EXPECT_NO_THROW(check_memory(s, e, {e.total(), "test"}));
   try {
     check_memory(s, e, {e.total() - 1, "--memory-limit tiny"});
