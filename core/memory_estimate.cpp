@@ -29,9 +29,12 @@ constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + CellGrid::max_cells_per_particle * sizeof(std::size_t);  // cell starts, at the cap
 constexpr double kBond = 2 * sizeof(ParticleId);
 // Lists' indices at a rebuild's peak, on T threads: one that reallocates the
-// storage holds the old storage, the new one and the other threads' new rows,
-// (T - 1)/T of a list written (their segments reserve more, untouched).
-double list_peak(int threads) { return 2.0 + (threads - 1.0) / threads; }
+// storage holds the old storage (where thread 0's rows are in it), the new one
+// and the other threads' new rows, (T - 1)/T of a list written where the
+// blocks split evenly; a thread 0 that scans fewer takes it towards 3.
+constexpr double list_peak(int threads) { return 2.0 + (threads - 1.0) / threads; }
+// The build's cell-ordered copies of x, y, z and the indices, alive with them.
+constexpr double kBuildScratch = 3 * sizeof(double) + sizeof(std::uint32_t);
 // The bonds' std::vector grows geometrically, to up to twice its size.
 constexpr double kBondGrowth = 2.0;
 
@@ -122,7 +125,7 @@ MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
       kStoreColumns +
       (scene.path == Path::parallel && scene.integrator.precision == Precision::fp64 ? kPairRecords : 0.0);
   const double list =
-      kListFixed + list_peak(std::max(threads, 1)) * sizeof(std::uint32_t) * e.neighbours_per_particle;
+      kListFixed + kBuildScratch + list_peak(std::max(threads, 1)) * sizeof(std::uint32_t) * e.neighbours_per_particle;
   const double analysis = kBondGrowth * kBond * bonds + sizeof(double);
   // A checkpoint write holds the run state (a store copy and the built
   // positions), the writer's own copy of the store and the serialised payload.

@@ -31,8 +31,8 @@ struct MemoryEstimate {
   [[nodiscard]] std::uint64_t total() const { return store + neighbours + analysis + checkpoint; }
 };
 
-// `threads`: the OpenMP threads the run builds its lists on; a rebuild's peak
-// grows with them. Throws scene::SceneError (as building would) for a body
+// `threads`: the OpenMP threads the run builds its lists on (below 1 taken as
+// 1); a rebuild's peak grows with them. Throws scene::SceneError (as building would) for a body
 // whose data file is unreadable.
 MemoryEstimate estimate_memory(const scene::Scene& scene, int threads);
 
