@@ -31,10 +31,13 @@ constexpr double kBond = 2 * sizeof(ParticleId);
 // Lists' indices at a rebuild's peak, on T threads: one that reallocates the
 // storage holds the old storage (where thread 0's rows are in it), the new one
 // and the other threads' new rows, (T - 1)/T of a list written where the
-// blocks split evenly; a thread 0 that scans fewer takes it towards 3.
+// blocks split evenly (their segments reserve 1/16 more, untouched unless
+// filled); a thread 0 that scans fewer takes it towards 3.
 constexpr double list_peak(int threads) { return 2.0 + (threads - 1.0) / threads; }
-// The build's cell-ordered copies of x, y, z and the indices, alive with them.
-constexpr double kBuildScratch = 3 * sizeof(double) + sizeof(std::uint32_t);
+// Alive with them: the build's cell-ordered copies of x, y, z and the indices,
+// and the cells' bounding boxes at the grid's cap.
+constexpr double kBuildScratch =
+    3 * sizeof(double) + sizeof(std::uint32_t) + CellGrid::max_cells_per_particle * 6 * sizeof(double);
 // The bonds' std::vector grows geometrically, to up to twice its size.
 constexpr double kBondGrowth = 2.0;
 

@@ -25,7 +25,7 @@ struct MemoryEstimate {
   std::size_t particles = 0;
   double neighbours_per_particle = 0.0;  // listed per particle (full lists)
   std::uint64_t store = 0;       // particle store columns
-  std::uint64_t neighbours = 0;  // Verlet lists, cell grid, positions at the last build
+  std::uint64_t neighbours = 0;  // Verlet lists at a rebuild's peak with its scratch, cell grid, built positions
   std::uint64_t analysis = 0;    // reference bonds and per-frame bond fractions
   std::uint64_t checkpoint = 0;  // transient: state copy and payload while a checkpoint is written
   [[nodiscard]] std::uint64_t total() const { return store + neighbours + analysis + checkpoint; }

@@ -234,9 +234,10 @@ std::size_t scan_range(const Candidates& c, std::size_t lo, std::size_t hi, cons
 // A `Recurring::yes` buffer, asked for again at about the same size by the
 // next build (the other threads' first segments), is a plain malloc aligned by
 // hand and freed whole: glibc then serves the next request from its heap,
-// already faulted in. An aligned_alloc'd block is freed short of its alignment
-// lead, so it never raised glibc's mmap threshold past the next such request,
-// and each build mapped and cleared it afresh (docs/performance.md).
+// already faulted in (up to its 32 MiB limit). An aligned_alloc'd block is
+// freed short of its alignment lead, so it never raised glibc's mmap threshold
+// past the next such request, and each build mapped and cleared it afresh
+// (docs/performance.md).
 enum class Recurring : bool { no, yes };
 // Frees what the allocation returned, not the pointer it is handed: a Scratch
 // is made only by scratch() below.

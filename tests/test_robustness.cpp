@@ -2,7 +2,6 @@
 // holds, the size parser behind --memory-limit, and the refusal message.
 
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <string>
 
@@ -45,17 +44,21 @@ std::uint64_t measured(const scene::Scene& s) {
 }
 
 void expect_estimate_bounds(const scene::Scene& s) {
-  const MemoryEstimate e = estimate_memory(s, omp_get_max_threads());
-  const double count = static_cast<double>(scene::count_particles(s));
-  // Exact for lattice blocks and sheets, the volume times the density for spheres.
-  EXPECT_NEAR(static_cast<double>(e.particles), count, 0.06 * count) << s.name;
   // The store and lists the estimate names hold at least what was built, and
-  // not so much more that a scene which fits would be refused.
+  // not so much more that a scene which fits would be refused: on one thread
+  // and on two, where a rebuild's peak is higher (its growth with the threads:
+  // ListsPeakGrowsWithTheThreads).
   const auto built = static_cast<double>(measured(s));
-  const auto estimated = static_cast<double>(e.store + e.neighbours);
-  EXPECT_GE(estimated, built) << s.name;
-  EXPECT_LE(estimated, 2.5 * built) << s.name;
-  EXPECT_GT(e.total(), e.store + e.neighbours) << s.name;
+  const double count = static_cast<double>(scene::count_particles(s));
+  for (const int threads : {1, 2}) {
+    const MemoryEstimate e = estimate_memory(s, threads);
+    // Exact for lattice blocks and sheets, the volume times the density for spheres.
+    EXPECT_NEAR(static_cast<double>(e.particles), count, 0.06 * count) << s.name;
+    const auto estimated = static_cast<double>(e.store + e.neighbours);
+    EXPECT_GE(estimated, built) << s.name << ", " << threads << " threads";
+    EXPECT_LE(estimated, 2.5 * built) << s.name << ", " << threads << " threads";
+    EXPECT_GT(e.total(), e.store + e.neighbours) << s.name;
+  }
 }
 
 TEST(MemoryEstimate, BoundsEveryReadyScene) {
