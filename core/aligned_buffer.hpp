@@ -17,15 +17,20 @@ namespace molten {
 // Columns start on a cache line and a full AVX-512 vector.
 inline constexpr std::size_t kColumnAlignment = 64;
 
+// A transparent huge page: 2 MiB on x86-64.
+inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+
+// v rounded up to a multiple of align, a power of two.
+constexpr std::uintptr_t align_up(std::uintptr_t v, std::size_t align) { return (v + align - 1) & ~(align - 1); }
+
 // Asks for 2 MiB pages over the whole 2 MiB pages inside [p, p + bytes): a
 // fresh 4 KiB page took 59 us to fault in on the benchmark VM, a 2 MiB page 50
 // times less per byte (docs/performance.md), and a 10-million-particle store
 // faults in a gigabyte. A hint: where the kernel declines, nothing changes.
 inline void advise_huge_pages(void* p, std::size_t bytes) {
 #ifdef MADV_HUGEPAGE
-  constexpr std::uintptr_t kHugePage = std::uintptr_t{2} << 20;
   const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(p);
-  const std::uintptr_t begin = (start + kHugePage - 1) & ~(kHugePage - 1);
+  const std::uintptr_t begin = align_up(start, kHugePage);
   const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #else

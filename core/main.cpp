@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
       molten::scene::Scene s = load(info_path, scale);
       if (run_options.preset) s.preset = run_options.preset;
       const std::optional<molten::MemoryLimit> limit = memory_limit(memory_option);
-      if (limit) molten::check_memory(s, molten::estimate_memory(s, omp_get_max_threads()), *limit);
+      if (limit) molten::check_memory(s, molten::estimate_memory(s), *limit);
       molten::print_scene_info(s, stdout);
     } else if (*validate) {
       return molten::validate_scene(load(validate_path, 1), validate_options, stdout) ? kExitOk : kExitDeviation;

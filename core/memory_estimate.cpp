@@ -1,6 +1,7 @@
 #include "memory_estimate.hpp"
 
 #include <fmt/core.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <charconv>
@@ -113,6 +114,7 @@ MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
   }
   MemoryEstimate e;
   e.particles = static_cast<std::size_t>(std::llround(particles));
+  e.threads = std::max(threads, 1);
   if (particles == 0.0) return e;
 
   const double range = (scene.model.cutoff() + scene.neighbours.skin) / scene.model.material.r_o;
@@ -128,7 +130,7 @@ MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
       kStoreColumns +
       (scene.path == Path::parallel && scene.integrator.precision == Precision::fp64 ? kPairRecords : 0.0);
   const double list =
-      kListFixed + kBuildScratch + list_peak(std::max(threads, 1)) * sizeof(std::uint32_t) * e.neighbours_per_particle;
+      kListFixed + kBuildScratch + list_peak(e.threads) * sizeof(std::uint32_t) * e.neighbours_per_particle;
   const double analysis = kBondGrowth * kBond * bonds + sizeof(double);
   // A checkpoint write holds the run state (a store copy and the built
   // positions), the writer's own copy of the store and the serialised payload.
@@ -143,6 +145,8 @@ MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
   e.checkpoint = static_cast<std::uint64_t>(std::max(checkpoint, build_peak) * particles);
   return e;
 }
+
+MemoryEstimate estimate_memory(const scene::Scene& scene) { return estimate_memory(scene, omp_get_max_threads()); }
 
 std::uint64_t parse_memory_size(std::string_view text) {
   const auto invalid = [&](const char* why) {

@@ -23,6 +23,7 @@ namespace molten {
 
 struct MemoryEstimate {
   std::size_t particles = 0;
+  int threads = 1;  // the OpenMP threads whose rebuild peak `neighbours` counts
   double neighbours_per_particle = 0.0;  // listed per particle (full lists)
   std::uint64_t store = 0;       // particle store columns
   std::uint64_t neighbours = 0;  // Verlet lists at a rebuild's peak with its scratch, cell grid, built positions
@@ -32,9 +33,12 @@ struct MemoryEstimate {
 };
 
 // `threads`: the OpenMP threads the run builds its lists on (below 1 taken as
-// 1); a rebuild's peak grows with them. Throws scene::SceneError (as building would) for a body
-// whose data file is unreadable.
+// 1); a rebuild's peak grows with them. Throws scene::SceneError (as building
+// would) for a body whose data file is unreadable.
 MemoryEstimate estimate_memory(const scene::Scene& scene, int threads);
+// The same on omp_get_max_threads(), the threads a run in this process builds
+// on once --threads has been applied.
+MemoryEstimate estimate_memory(const scene::Scene& scene);
 
 struct MemoryLimit {
   std::uint64_t bytes = 0;

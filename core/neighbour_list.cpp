@@ -250,13 +250,12 @@ using Scratch = std::unique_ptr<T[], FreeDeleter>;
 
 template <class T>
 Scratch<T> scratch(std::size_t n, Recurring recurring = Recurring::no) {
-  constexpr std::size_t kHugePage = std::size_t{2} << 20;
   const std::size_t used = std::max<std::size_t>(n * sizeof(T), 1);
   const std::size_t align = used < kHugePage ? kColumnAlignment : kHugePage;
-  const std::size_t bytes = (used + align - 1) / align * align;
+  const std::size_t bytes = align_up(used, align);
   void* const block = recurring == Recurring::yes ? std::malloc(bytes + align - 1) : std::aligned_alloc(align, bytes);
   if (block == nullptr) throw std::bad_alloc();
-  void* const p = reinterpret_cast<void*>((reinterpret_cast<std::uintptr_t>(block) + align - 1) & ~(align - 1));
+  void* const p = reinterpret_cast<void*>(align_up(reinterpret_cast<std::uintptr_t>(block), align));
   if (align == kHugePage) advise_huge_pages(p, bytes);  // a hint: without huge pages the build is only slower
   return Scratch<T>(static_cast<T*>(p), FreeDeleter{block});
 }

@@ -1,7 +1,6 @@
 #include "runner.hpp"
 
 #include <fmt/core.h>
-#include <omp.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -241,7 +240,7 @@ void apply_overrides(scene::Scene& scene, const RunOptions& o) {
 }
 
 RunResult run_scene(const scene::Scene& input, const RunOptions& options, std::FILE* log) {
-  if (options.memory_limit) check_memory(input, estimate_memory(input, omp_get_max_threads()), *options.memory_limit);
+  if (options.memory_limit) check_memory(input, estimate_memory(input), *options.memory_limit);
   // A preset's dt comes from the built particles, so after the memory check;
   // the command line's step counts then count steps of that dt.
   scene::Scene scene = scene::resolved(input);
