@@ -460,7 +460,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // they are already in place, and are neither copied nor written to fresh
   // pages (on two threads, about half the rows).
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
-  const std::size_t previous = indices_.size();
+  const std::size_t previous = pair_entries();
   std::vector<RowBuffer> buffers(static_cast<std::size_t>(omp_get_max_threads()));
   // Sized from the last build's list so that a rebuild seldom regrows them.
   for (std::size_t t = 1; t < buffers.size(); ++t) buffers[t].reserve(previous / buffers.size() + previous / 16);
@@ -561,12 +561,12 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   // that a list that shrank gives its memory back. A list that outgrew its
   // storage gets 1/32 headroom, so that a slowly growing list reallocates
   // rarely.
-  const std::size_t capacity = indices_.capacity();
+  const std::size_t capacity = indices_.capacity(), entries = total + kRowOverread;
   // Only thread 0 writes into the old storage, from block 0 on, until its rows
   // outgrow it: some block's rows are there exactly when block 0's are.
   const bool reads_old = blocks > 0 && block_rows[0] == indices_.data();
   decltype(indices_) old;
-  if (total > capacity || capacity - total > total / 16) {
+  if (entries > capacity || capacity - entries > total / 16) {
     // The old rows go before the new ones come, unless thread 0's are among
     // them: then they go once copied.
     if (reads_old) {
@@ -574,13 +574,14 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
     } else {
       decltype(indices_)().swap(indices_);
     }
-    indices_.reserve(total + (capacity != 0 && total > capacity ? total / 32 : 0));
+    indices_.reserve(entries + (capacity != 0 && entries > capacity ? total / 32 : 0));
     advise_huge_pages(indices_.data(), indices_.capacity() * sizeof(std::uint32_t));
   }
   // No zero-fill (UninitialisedAllocator): the loop below writes [0, total)
   // but for thread 0's blocks already there, and is the first touch of fresh
-  // pages, spread over the team.
-  indices_.resize(total);
+  // pages, spread over the team. Thread 0's rows end at or before total.
+  indices_.resize(entries);
+  std::fill_n(indices_.data() + total, kRowOverread, 0u);
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < blocks; ++b) {
     const std::size_t last = std::min(n, (b + 1) * kBlock);

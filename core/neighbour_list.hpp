@@ -7,7 +7,8 @@
 // neighbour indices (32-bit), in cell-scan order, which is deterministic, and
 // one byte per row saying whether it may need a periodic image (wraps()).
 // Kernels see the list only through count(i) / neighbour(i, k) and the raw
-// row pointers behind them.
+// row pointers behind them, which may be read kRowOverread entries past a
+// row's end.
 
 #include <cstddef>
 #include <cstdint>
@@ -53,8 +54,12 @@ class NeighbourList {
     return static_cast<std::uint32_t>(offsets_[i + 1] - offsets_[i]);
   }
   [[nodiscard]] std::uint32_t neighbour(std::size_t i, std::uint32_t k) const { return indices_[offsets_[i] + k]; }
+  // Entries past a row's count(i) that may be read: they hold particle
+  // indices (the next rows', then zeros after the last), so a kernel may load
+  // a whole block of pairs at a row's end and mask off the lanes past it.
+  static constexpr std::size_t kRowOverread = 8;
   [[nodiscard]] const std::uint32_t* row(std::size_t i) const { return indices_.data() + offsets_[i]; }
-  [[nodiscard]] std::size_t pair_entries() const { return indices_.size(); }
+  [[nodiscard]] std::size_t pair_entries() const { return offsets_.empty() ? 0 : offsets_.back(); }
   // False only when every pair of row i keeps a zero minimum-image shift
   // until the next build, as long as particles move continuously between
   // builds (i is more than the range from every periodic face at the build),
@@ -80,7 +85,8 @@ class NeighbourList {
   CellGrid grid_;
   std::vector<std::size_t> offsets_;
   // Grows without a zero-fill: build_lists' scan (thread 0's rows that stay
-  // in place) and its parallel copy (all other rows) write every entry.
+  // in place) and its parallel copy (all other rows) write every entry, and
+  // the build zeroes the kRowOverread entries past the last row.
   std::vector<std::uint32_t, UninitialisedAllocator<std::uint32_t>> indices_;
   std::vector<std::uint8_t> wraps_;    // per row: i near a periodic face at the build, or every row (wraps())
   std::vector<double> x0_, y0_, z0_;   // positions at the last build

@@ -293,6 +293,15 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
         for (std::size_t i = 0; i < store.size(); ++i) {
           ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
               << where << ", row " << i;
+          // The hand-vectorised kernel reads whole blocks past a row's end:
+          // there the entries must be particles, and zeros past the last row.
+          for (std::size_t k = 0; k < NeighbourList::kRowOverread; ++k) {
+            const std::uint32_t past = list.row(i)[list.count(i) + k];
+            ASSERT_LT(past, store.size()) << where << ", row " << i << ", " << k << " past its end";
+            if (i + 1 == store.size()) {
+              ASSERT_EQ(past, 0u) << where << ", " << k << " past the last row";
+            }
+          }
         }
         // The first contraction outgrows the storage, the second reuses it,
         // the way back shrinks it to the rows' size, and the same positions

@@ -226,20 +226,20 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
           step_tail(now);
         }
         if (k < count) {
-          // The last step's empty lanes repeat its first neighbour, so they
-          // compute finite values that the mask then drops. In mixed
-          // precision, with at most N pairs left, the second block is the
-          // first again, masked off.
+          // The last step reads whole blocks past the row's end
+          // (NeighbourList::kRowOverread): its lanes there hold other
+          // particles, whose terms the mask drops, whatever their values
+          // (j may be i itself: r^2 = 0). In mixed precision, with at most N
+          // pairs left, the second block is the first again, masked off.
+          static_assert(M - 1 <= NeighbourList::kRowOverread);
           const std::uint32_t left = count - k;
-          std::uint32_t j[M];
-          for (std::uint32_t l = 0; l < M; ++l) j[l] = row[k + l < count ? k + l : k];
-          const Head first = head(wrap, j);
+          const Head first = head(wrap, row + k);
           if constexpr (B == 1) {
             tail(first, simd::first_lanes<N>(left));
           } else if (left <= N) {
             tail_mixed(first, first, simd::first_lanes<N>(left), simd::first_lanes<N>(0));
           } else {
-            tail_mixed(first, head(wrap, j + N), simd::first_lanes<N>(N), simd::first_lanes<N>(left - N));
+            tail_mixed(first, head(wrap, row + k + N), simd::first_lanes<N>(N), simd::first_lanes<N>(left - N));
           }
         }
       };
