@@ -195,11 +195,12 @@ std::optional<MemoryLimit> available_memory() {
 void check_memory(const scene::Scene& scene, const MemoryEstimate& e, const MemoryLimit& limit) {
   if (e.total() <= limit.bytes) return;
   throw MemoryLimitError(fmt::format(
-      "scene \"{}\" ({}) needs an estimated {} for {} particles (store {}, neighbour lists {}, analysis {}, "
-      "checkpoint and build copies {}), more than the {} limit ({}); use a smaller --scale or scene, or raise "
-      "--memory-limit",
-      scene.name, scene.file, format_bytes(e.total()), e.particles, format_bytes(e.store), format_bytes(e.neighbours),
-      format_bytes(e.analysis), format_bytes(e.checkpoint), format_bytes(limit.bytes), limit.source));
+      "scene \"{}\" ({}) needs an estimated {} for {} particles on {} thread{} (store {}, neighbour lists {}, "
+      "analysis {}, checkpoint and build copies {}), more than the {} limit ({}); use a smaller --scale or scene, or "
+      "raise --memory-limit",
+      scene.name, scene.file, format_bytes(e.total()), e.particles, e.threads, e.threads == 1 ? "" : "s",
+      format_bytes(e.store), format_bytes(e.neighbours), format_bytes(e.analysis), format_bytes(e.checkpoint),
+      format_bytes(limit.bytes), limit.source));
 }
 
 std::string format_bytes(std::uint64_t bytes) {

@@ -258,9 +258,10 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
   // Thread 0 writes its rows into the storage of the previous build. Rebuilds
   // that grow the list past that storage (the cloud contracts), reuse it (the
   // same positions again), shrink it by more than the list keeps (back to
-  // the start) and fill it exactly (the start again) must each give a fresh
-  // list's rows, entry for entry, at any thread count. 400 particles are one
-  // block: on one thread it outgrows the storage within that block.
+  // the start), fill it exactly (the start again) and shrink it by less than
+  // the list keeps (a slight expansion) must each give a fresh list's rows,
+  // entry for entry, at any thread count. 400 particles are one block: on one
+  // thread it outgrows the storage within that block.
   struct Case {
     std::size_t particles;
     double contracted;
@@ -277,8 +278,14 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
       NeighbourList list(std::sqrt(3.0), {0.2, 0});
       list.build(store, s.box);
       std::size_t last_bytes = list.bytes();
-      double last_scale = 1.0;
-      for (const double scale : {c.contracted, c.contracted, 1.0, 1.0}) {
+      enum class Storage { grows, kept, falls };
+      struct Step {
+        double scale;
+        Storage storage;
+      };
+      for (const auto [scale, storage] : {Step{c.contracted, Storage::grows}, Step{c.contracted, Storage::kept},
+                                          Step{1.0, Storage::falls}, Step{1.0, Storage::kept},
+                                          Step{1.01, Storage::kept}}) {
         for (std::size_t i = 0; i < store.size(); ++i) {
           store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
           store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
@@ -307,14 +314,15 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
         // the way back shrinks it to the rows' size, and the same positions
         // again fill it exactly: there the scan's reservation for the last
         // rows exceeds the room left, and they go through the staging row.
-        if (scale == last_scale) {
+        // The slight expansion lists about 3 % fewer pairs, and the old
+        // rows' entries stay right past the new last row.
+        if (storage == Storage::kept) {
           EXPECT_EQ(list.bytes(), last_bytes) << where;
-        } else if (scale > last_scale) {
+        } else if (storage == Storage::falls) {
           EXPECT_LT(list.bytes(), last_bytes) << where;
         } else {
           EXPECT_GT(list.bytes(), last_bytes) << where;
         }
-        last_scale = scale;
         last_bytes = list.bytes();
       }
     }

@@ -103,8 +103,9 @@ TEST(MemoryEstimate, ListsPeakGrowsWithTheThreads) {
   EXPECT_NEAR(static_cast<double>(two.neighbours - one.neighbours), list / 2.0, 2.0);
   EXPECT_NEAR(static_cast<double>(sixteen.neighbours - one.neighbours), list * 15.0 / 16.0, 2.0);
   EXPECT_EQ(sixteen.threads, 16);
-  EXPECT_EQ(estimate_memory(s, 0).threads, 1);
-  EXPECT_EQ(estimate_memory(s, 0).neighbours, one.neighbours);
+  const MemoryEstimate none = estimate_memory(s, 0);
+  EXPECT_EQ(none.threads, 1);
+  EXPECT_EQ(none.neighbours, one.neighbours);
   // Without a count, the process's: what `molten run` and `molten info` check.
   const int here = omp_get_max_threads();
   EXPECT_EQ(estimate_memory(s).threads, here);

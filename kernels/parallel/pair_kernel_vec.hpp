@@ -226,12 +226,12 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
           step_tail(now);
         }
         if (k < count) {
-          // The last step reads whole blocks past the row's end
-          // (NeighbourList::kRowOverread): its lanes there hold other
-          // particles, whose terms the mask drops, whatever their values
-          // (j may be i itself: r^2 = 0). In mixed precision, with at most N
-          // pairs left, the second block is the first again, masked off.
-          static_assert(M - 1 <= NeighbourList::kRowOverread);
+          // The last step reads its blocks whole, up to N - 1 entries past
+          // the row's end (NeighbourList::kRowOverread): its lanes there hold
+          // other particles, whose terms the mask drops, whatever their
+          // values (j may be i itself: r^2 = 0). In mixed precision, with at
+          // most N pairs left, the second block is the first again, masked off.
+          static_assert(N - 1 <= NeighbourList::kRowOverread);
           const std::uint32_t left = count - k;
           const Head first = head(wrap, row + k);
           if constexpr (B == 1) {
