@@ -20,8 +20,9 @@ inline constexpr std::size_t kColumnAlignment = 64;
 // A transparent huge page: 2 MiB on x86-64.
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 
-// v rounded up to a multiple of align, a power of two.
+// v rounded up, or down, to a multiple of align, a power of two.
 constexpr std::uintptr_t align_up(std::uintptr_t v, std::size_t align) { return (v + align - 1) & ~(align - 1); }
+constexpr std::uintptr_t align_down(std::uintptr_t v, std::size_t align) { return v & ~(align - 1); }
 
 // Asks for 2 MiB pages over the whole 2 MiB pages inside [p, p + bytes): a
 // fresh 4 KiB page took 59 us to fault in on the benchmark VM, a 2 MiB page 50
@@ -31,7 +32,7 @@ inline void advise_huge_pages(void* p, std::size_t bytes) {
 #ifdef MADV_HUGEPAGE
   const std::uintptr_t start = reinterpret_cast<std::uintptr_t>(p);
   const std::uintptr_t begin = align_up(start, kHugePage);
-  const std::uintptr_t end = (start + bytes) & ~(kHugePage - 1);
+  const std::uintptr_t end = align_down(start + bytes, kHugePage);
   if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
 #else
   (void)p;

@@ -26,11 +26,9 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
   fmt::print(out, "memory       {:.1f} MiB ({:.0f} bytes per particle: store and neighbour lists)\n",
              per_particle * static_cast<double>(n) / (1024.0 * 1024.0), per_particle);
   const MemoryEstimate estimate = estimate_memory(scene);
-  fmt::print(out, "estimate     {} at the peak on {} thread{}, the figure checked against --memory-limit (store {}, "
-                  "lists {}, analysis {}, checkpoint and build copies {}; {:.0f} neighbours per particle)\n",
-             format_bytes(estimate.total()), estimate.threads, estimate.threads == 1 ? "" : "s",
-             format_bytes(estimate.store), format_bytes(estimate.neighbours), format_bytes(estimate.analysis),
-             format_bytes(estimate.checkpoint), estimate.neighbours_per_particle);
+  fmt::print(out, "estimate     {} at the peak on {}, the figure checked against --memory-limit; {:.0f} neighbours "
+                  "per particle\n",
+             format_bytes(estimate.total()), describe_parts(estimate), estimate.neighbours_per_particle);
   fmt::print(out, "neighbours   {:.1f} listed per particle (range {:.4g} {})\n",
              static_cast<double>(sim.neighbours().pair_entries()) / static_cast<double>(std::max<std::size_t>(n, 1)),
              sim.neighbours().range(), scene.units.length);

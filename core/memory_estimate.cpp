@@ -195,12 +195,16 @@ std::optional<MemoryLimit> available_memory() {
 void check_memory(const scene::Scene& scene, const MemoryEstimate& e, const MemoryLimit& limit) {
   if (e.total() <= limit.bytes) return;
   throw MemoryLimitError(fmt::format(
-      "scene \"{}\" ({}) needs an estimated {} for {} particles on {} thread{} (store {}, neighbour lists {}, "
-      "analysis {}, checkpoint and build copies {}), more than the {} limit ({}); use a smaller --scale or scene, or "
-      "raise --memory-limit",
-      scene.name, scene.file, format_bytes(e.total()), e.particles, e.threads, e.threads == 1 ? "" : "s",
-      format_bytes(e.store), format_bytes(e.neighbours), format_bytes(e.analysis), format_bytes(e.checkpoint),
-      format_bytes(limit.bytes), limit.source));
+      "scene \"{}\" ({}) needs an estimated {} for {} particles on {}, more than the {} limit ({}); use a smaller "
+      "--scale or scene, or raise --memory-limit",
+      scene.name, scene.file, format_bytes(e.total()), e.particles, describe_parts(e), format_bytes(limit.bytes),
+      limit.source));
+}
+
+std::string describe_parts(const MemoryEstimate& e) {
+  return fmt::format("{} thread{} (store {}, neighbour lists {}, analysis {}, checkpoint and build copies {})",
+                     e.threads, e.threads == 1 ? "" : "s", format_bytes(e.store), format_bytes(e.neighbours),
+                     format_bytes(e.analysis), format_bytes(e.checkpoint));
 }
 
 std::string format_bytes(std::uint64_t bytes) {

@@ -32,6 +32,11 @@ struct MemoryEstimate {
   [[nodiscard]] std::uint64_t total() const { return store + neighbours + analysis + checkpoint; }
 };
 
+// "2 threads (store 4.1 MiB, neighbour lists 5.3 MiB, analysis 1.2 MiB,
+// checkpoint and build copies 3.3 MiB)": the estimate's threads and its parts,
+// as `molten info` and the refusal name them.
+std::string describe_parts(const MemoryEstimate& estimate);
+
 // `threads`: the OpenMP threads the run builds its lists on (below 1 taken as
 // 1); a rebuild's peak grows with them. Throws scene::SceneError (as building
 // would) for a body whose data file is unreadable.

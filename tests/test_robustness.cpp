@@ -125,7 +125,20 @@ TEST(CheckMemory, RefusesWithTheEstimateAndTheLimit) {
     EXPECT_NE(what.find(format_bytes(e.total())), std::string::npos) << what;
     EXPECT_NE(what.find("--memory-limit tiny"), std::string::npos) << what;
     EXPECT_NE(what.find(std::to_string(e.particles) + " particles"), std::string::npos) << what;
+    EXPECT_NE(what.find("on " + describe_parts(e)), std::string::npos) << what;
   }
+}
+
+TEST(CheckMemory, DescribesTheThreadsAndEachPart) {
+  const scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
+  const MemoryEstimate two = estimate_memory(s, 2);
+  const std::string parts = describe_parts(two);
+  EXPECT_EQ(parts.rfind("2 threads (", 0), 0u) << parts;
+  for (const std::uint64_t bytes : {two.store, two.neighbours, two.analysis, two.checkpoint}) {
+    EXPECT_NE(parts.find(format_bytes(bytes)), std::string::npos) << parts;
+  }
+  const std::string one = describe_parts(estimate_memory(s, 1));
+  EXPECT_EQ(one.rfind("1 thread (", 0), 0u) << one;
 }
 
 TEST(AvailableMemory, ReadsTheMachine) {

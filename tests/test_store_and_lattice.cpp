@@ -29,6 +29,23 @@ TEST(AlignedBuffer, AlignedPaddedAndZeroPastSize) {
   EXPECT_EQ(b[5], 0.0);
 }
 
+TEST(AlignedBuffer, AlignUpAndDownRoundToTheMultiple) {
+  for (const std::size_t align : {std::size_t{64}, kHugePage}) {
+    for (const std::uintptr_t v : {std::uintptr_t{0}, std::uintptr_t{1}, std::uintptr_t{align - 1}, std::uintptr_t{align},
+                                   std::uintptr_t{align + 1}, std::uintptr_t{7 * align + 3}}) {
+      const std::uintptr_t up = align_up(v, align), down = align_down(v, align);
+      EXPECT_EQ(up % align, 0u) << v;
+      EXPECT_EQ(down % align, 0u) << v;
+      EXPECT_LE(down, v);
+      EXPECT_GE(up, v);
+      EXPECT_LT(up - down, v % align == 0 ? 1 : 2 * align) << v;
+      EXPECT_EQ(up == down, v % align == 0) << v;
+    }
+  }
+  EXPECT_EQ(align_down(kHugePage + 5, kHugePage), kHugePage);
+  EXPECT_EQ(align_up(kHugePage + 5, kHugePage), 2 * kHugePage);
+}
+
 TEST(ParticleStore, OptionalColumnsOnlyWhenAsked) {
   ParticleStore plain;
   plain.resize(10);
