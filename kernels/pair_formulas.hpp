@@ -25,7 +25,7 @@ using std::sqrt;
 
 // The lengths of one pair's potential and weight: the model's (Constants::geometry),
 // or a mixed material pair's scaled by thermal expansion (at_scale). R is the
-// pair arithmetic's type: double or simd::Vec<4> in double, simd::Vec8f in the
+// pair arithmetic's type: double or simd::Vec<4> or <8> in double, simd::Vec8f in the
 // mixed-precision rows (float, its scalar twin, in the tests).
 template <typename R>
 struct GeometryIn {

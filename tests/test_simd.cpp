@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <limits>
+#include <type_traits>
 #include <vector>
 
 #include "core/random.hpp"
@@ -19,26 +22,65 @@ namespace {
 using V = simd::Vec<4>;
 using testing::scaled_error;
 
-TEST(Simd, LoadTransposedReadsEachRecordIntoItsLane) {
-  std::vector<double> records(4 * 10);
+// Four lanes (the mixed rows, and the double rows without AVX-512) and eight
+// (the double rows with it).
+template <int N>
+void expect_load_transposed_reads_each_record_into_its_lane() {
+  std::vector<double> records(4 * 20);
   for (std::size_t k = 0; k < records.size(); ++k) records[k] = static_cast<double>(k);
-  const std::uint32_t j[4] = {7, 0, 3, 3};
-  V a, b, c, d;
+  const std::uint32_t j[8] = {7, 0, 3, 3, 19, 1, 12, 5};
+  simd::Vec<N> a, b, c, d;
   simd::load_transposed(records.data(), j, a, b, c, d);
-  for (int l = 0; l < 4; ++l) {
-    EXPECT_EQ(a.v[l], 4.0 * j[l]) << "lane " << l;
-    EXPECT_EQ(b.v[l], 4.0 * j[l] + 1) << "lane " << l;
-    EXPECT_EQ(c.v[l], 4.0 * j[l] + 2) << "lane " << l;
-    EXPECT_EQ(d.v[l], 4.0 * j[l] + 3) << "lane " << l;
+  for (int l = 0; l < N; ++l) {
+    EXPECT_EQ(a.v[l], 4.0 * j[l]) << N << " lanes, lane " << l;
+    EXPECT_EQ(b.v[l], 4.0 * j[l] + 1) << N << " lanes, lane " << l;
+    EXPECT_EQ(c.v[l], 4.0 * j[l] + 2) << N << " lanes, lane " << l;
+    EXPECT_EQ(d.v[l], 4.0 * j[l] + 3) << N << " lanes, lane " << l;
+  }
+}
+
+TEST(Simd, LoadTransposedReadsEachRecordIntoItsLane) {
+  expect_load_transposed_reads_each_record_into_its_lane<4>();
+  expect_load_transposed_reads_each_record_into_its_lane<8>();
+}
+
+template <int N>
+void expect_first_lanes_mask_the_tail() {
+  using W = simd::Vec<N>;
+  for (std::uint32_t live = 0; live <= N; ++live) {
+    const W picked = simd::select(simd::first_lanes<N>(live), W(1.0), W(0.0));
+    EXPECT_EQ(simd::horizontal_sum(picked), static_cast<double>(live)) << N << " lanes";
+    for (int l = 0; l < N; ++l) EXPECT_EQ(picked.v[l], l < static_cast<int>(live) ? 1.0 : 0.0) << N << " lanes";
   }
 }
 
 TEST(Simd, FirstLanesAndSelectMaskTheTail) {
-  for (std::uint32_t live = 0; live <= 4; ++live) {
-    const V picked = simd::select(simd::first_lanes<4>(live), V(1.0), V(0.0));
-    EXPECT_EQ(simd::horizontal_sum(picked), static_cast<double>(live));
-    for (int l = 0; l < 4; ++l) EXPECT_EQ(picked.v[l], l < static_cast<int>(live) ? 1.0 : 0.0);
+  expect_first_lanes_mask_the_tail<4>();
+  expect_first_lanes_mask_the_tail<8>();
+}
+
+// min and max lane by lane as their scalar twins: a < b ? a : b, b where the
+// comparison is false (a NaN on either side, equal values, zeros of either sign).
+template <typename W, typename S, int N>
+void expect_min_max_as_the_scalar_twins() {
+  const S nan = std::numeric_limits<S>::quiet_NaN();
+  const S as[] = {1, -2, 0, -0.0f, nan, 3, 5, 7};
+  const S bs[] = {2, -3, -0.0f, 0, 4, nan, 5, -7};
+  W a, b;
+  for (int l = 0; l < N; ++l) a.v[l] = as[l % 8], b.v[l] = bs[l % 8];
+  const W lo = simd::min(a, b), hi = simd::max(a, b);
+  using Bits = std::conditional_t<sizeof(S) == 8, std::uint64_t, std::uint32_t>;
+  for (int l = 0; l < N; ++l) {
+    const S want_lo = simd::min(a.v[l], b.v[l]), want_hi = simd::max(a.v[l], b.v[l]);
+    EXPECT_EQ(std::bit_cast<Bits>(lo.v[l]), std::bit_cast<Bits>(want_lo)) << N << " lanes, lane " << l;
+    EXPECT_EQ(std::bit_cast<Bits>(hi.v[l]), std::bit_cast<Bits>(want_hi)) << N << " lanes, lane " << l;
   }
+}
+
+TEST(Simd, MinAndMaxAreTheScalarTwinsLaneByLane) {
+  expect_min_max_as_the_scalar_twins<simd::Vec<4>, double, 4>();
+  expect_min_max_as_the_scalar_twins<simd::Vec<8>, double, 8>();
+  expect_min_max_as_the_scalar_twins<simd::Vec8f, float, 8>();
 }
 
 // The largest scaled difference between the pair terms at R = Vec (L lanes of
@@ -83,6 +125,15 @@ TEST(Simd, PairTermsInFourLanesMatchTheScalarFormulas) {
   EXPECT_LT((worst_lane_error<V, double, 4, Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 1e-13);
   EXPECT_LT((worst_lane_error<V, double, 4, Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})), 1e-13);
   EXPECT_LT((worst_lane_error<V, double, 4, Exponents::general, WeightKind::none, Validity::error>(general_model())),
+            1e-13);
+}
+
+TEST(Simd, PairTermsInEightDoubleLanesMatchTheScalarFormulas) {
+  // The double rows' arithmetic under AVX-512, as for four lanes.
+  using V8 = simd::Vec<8>;
+  EXPECT_LT((worst_lane_error<V8, double, 8, Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 1e-13);
+  EXPECT_LT((worst_lane_error<V8, double, 8, Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})), 1e-13);
+  EXPECT_LT((worst_lane_error<V8, double, 8, Exponents::general, WeightKind::none, Validity::error>(general_model())),
             1e-13);
 }
 

@@ -30,10 +30,15 @@ namespace molten::parallel {
 // one scalar k, the full heat sum, in double or in mixed precision.
 constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended(); }
 
-// Pairs per block: four doubles, one 256-bit register. Eight (AVX-512, one
-// 512-bit register) was measured no faster on the benchmark machine
-// (docs/performance.md).
+// Pairs per block in double: eight, one 512-bit register, where the build has
+// AVX-512 (the benchmark machine's divider and square root take a 512-bit
+// vector in the time of a 256-bit one, docs/performance.md); four, one 256-bit
+// register, elsewhere. Mixed precision runs two blocks of four.
+#ifdef __AVX512F__
+inline constexpr int kVecLanes = 8;
+#else
 inline constexpr int kVecLanes = 4;
+#endif
 
 // Writes s.pair_records: x, y, z and psi of particle i at [4i, 4i + 4).
 inline void pack_pair_records(ParticleStore& s) {
@@ -53,7 +58,10 @@ inline void pack_pair_records(ParticleStore& s) {
 template <KernelFeatures F>
 KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s) {
   static_assert(hand_vectorised(F));
-  constexpr int N = kVecLanes;
+  // Mixed precision: the pair's potential, weight and heat term in float, on
+  // eight pairs at once; positions, differences, membership and sums in double.
+  constexpr bool mixed_precision = F.precision == Precision::mixed;
+  constexpr int N = mixed_precision ? 4 : kVecLanes;
   using Vec = simd::Vec<N>;
   using Mask = simd::Mask<N>;
   constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
@@ -71,9 +79,6 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
              iLz = box.inverse_image_length(2);
   const pair::ConstantsIn<Vec> cv = c.as<Vec>();
   const pair::GeometryIn<Vec>& g = cv.geometry;
-  // Mixed precision: the pair's potential, weight and heat term in float, on
-  // eight pairs at once; positions, differences, membership and sums in double.
-  constexpr bool mixed_precision = F.precision == Precision::mixed;
   static_assert(!mixed_precision || !F.energy, "energies are summed by the double kernels (canonical())");
   using VecF = simd::Vec8f;
   const pair::ConstantsIn<VecF> cf = c.as<VecF>();
@@ -151,7 +156,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
 
       // Two blocks of N pairs in mixed precision: the terms of 2N pairs in one
       // float vector, taken back to double for the sums, the first block's before the second's.
-      auto tail_mixed = [&](const Head& ha, const Head& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
+      auto tail_mixed = [&](const auto& ha, const auto& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
         const Mask in_a = (ha.r2 < g.cutoff2) & live_a, in_b = (hb.r2 < g.cutoff2) & live_b;
         members = simd::select(in_a, members + 1.0, members);
         members = simd::select(in_b, members + 1.0, members);

@@ -22,6 +22,12 @@ struct Raw<4, double> {
   using type = double __attribute__((vector_size(32)));
   using mask = std::int64_t __attribute__((vector_size(32)));
 };
+// Eight doubles in one 512-bit register: the double rows under AVX-512.
+template <>
+struct Raw<8, double> {
+  using type = double __attribute__((vector_size(64)));
+  using mask = std::int64_t __attribute__((vector_size(64)));
+};
 // Eight floats in one 256-bit register: the pair arithmetic of the
 // mixed-precision rows (two blocks of four pairs at once).
 template <>
@@ -105,6 +111,20 @@ inline Vec<4> max(Vec<4> a, Vec<4> b) {
   return Vec<4>(__builtin_ia32_maxpd256(a.v, b.v));
 #else
   return Vec<4>(a.v > b.v ? a.v : b.v);
+#endif
+}
+inline Vec<8> min(Vec<8> a, Vec<8> b) {
+#ifdef __AVX512F__
+  return Vec<8>(__builtin_ia32_minpd512_mask(a.v, b.v, Raw<8>::type{}, 0xff, 4));
+#else
+  return Vec<8>(a.v < b.v ? a.v : b.v);
+#endif
+}
+inline Vec<8> max(Vec<8> a, Vec<8> b) {
+#ifdef __AVX512F__
+  return Vec<8>(__builtin_ia32_maxpd512_mask(a.v, b.v, Raw<8>::type{}, 0xff, 4));
+#else
+  return Vec<8>(a.v > b.v ? a.v : b.v);
 #endif
 }
 inline Vec8f min(Vec8f a, Vec8f b) {
@@ -202,6 +222,29 @@ inline void load_transposed<4>(const double* records, const std::uint32_t* j, Ve
   b = Vec<4>(__builtin_shufflevector(t1, t3, 0, 1, 4, 5));
   c = Vec<4>(__builtin_shufflevector(t0, t2, 2, 3, 6, 7));
   d = Vec<4>(__builtin_shufflevector(t1, t3, 2, 3, 6, 7));
+}
+
+// Eight records: pairs of them joined into 512-bit registers, then the
+// 4 x 4 blocks transposed across each pair of registers: 8 loads and 8 shuffles.
+template <>
+inline void load_transposed<8>(const double* records, const std::uint32_t* j, Vec<8>& a, Vec<8>& b, Vec<8>& c,
+                               Vec<8>& d) {
+  using R4 = Raw<4>::type;
+  using R = Raw<8>::type;
+  R4 r[8];
+  for (int l = 0; l < 8; ++l) __builtin_memcpy(&r[l], records + 4 * static_cast<std::size_t>(j[l]), sizeof(R4));
+  const R z04 = __builtin_shufflevector(r[0], r[4], 0, 1, 2, 3, 4, 5, 6, 7);  // a0 b0 c0 d0 a4 b4 c4 d4
+  const R z15 = __builtin_shufflevector(r[1], r[5], 0, 1, 2, 3, 4, 5, 6, 7);
+  const R z26 = __builtin_shufflevector(r[2], r[6], 0, 1, 2, 3, 4, 5, 6, 7);
+  const R z37 = __builtin_shufflevector(r[3], r[7], 0, 1, 2, 3, 4, 5, 6, 7);
+  const R t0 = __builtin_shufflevector(z04, z15, 0, 8, 2, 10, 4, 12, 6, 14);  // a0 a1 c0 c1 a4 a5 c4 c5
+  const R t1 = __builtin_shufflevector(z04, z15, 1, 9, 3, 11, 5, 13, 7, 15);  // b0 b1 d0 d1 b4 b5 d4 d5
+  const R t2 = __builtin_shufflevector(z26, z37, 0, 8, 2, 10, 4, 12, 6, 14);  // a2 a3 c2 c3 a6 a7 c6 c7
+  const R t3 = __builtin_shufflevector(z26, z37, 1, 9, 3, 11, 5, 13, 7, 15);  // b2 b3 d2 d3 b6 b7 d6 d7
+  a = Vec<8>(__builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13));
+  b = Vec<8>(__builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13));
+  c = Vec<8>(__builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15));
+  d = Vec<8>(__builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15));
 }
 
 }  // namespace molten::simd
