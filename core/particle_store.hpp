@@ -15,7 +15,7 @@
 //   theta          integrator, just before a heat kernel: psi / (sigma m) (eq. 6.5)
 //   n_neighbours   kernels: n_i = |N_i| (eq. 6.7)
 //   pair_records   the parallel kernel, at its start: x, y, z, psi of particle i at [4i, 4i + 4),
-//                  so that it loads four neighbours' data as four records (kernels/parallel/pair_kernel_vec.hpp);
+//                  so that it loads a block of neighbours' data as one record each (kernels/parallel/pair_kernel_vec.hpp);
 //                  not resized or permuted with the other columns
 //   mass, material, id, specific_heat, conductivity: set up by the scene; only permute() moves them.
 

@@ -25,7 +25,7 @@ using std::sqrt;
 
 // The lengths of one pair's potential and weight: the model's (Constants::geometry),
 // or a mixed material pair's scaled by thermal expansion (at_scale). R is the
-// pair arithmetic's type: double or simd::Vec<4> or <8> in double, simd::Vec8f in the
+// pair arithmetic's type: double or simd::Vec<4> or <8> in double, simd::Vec8f or Vec16f in the
 // mixed-precision rows (float, its scalar twin, in the tests).
 template <typename R>
 struct GeometryIn {
@@ -47,7 +47,7 @@ using Geometry = GeometryIn<double>;
 
 // Per-step constants derived from a PairModel, so the pair loop does no division
 // by parameters and no parameter lookups. Always computed in double (from());
-// the mixed-precision rows use their copy in eight floats (as<simd::Vec8f>()).
+// the mixed-precision rows use their copy in 2 N floats (as<simd::Vec<2 * N, float>>()).
 template <typename R>
 struct ConstantsIn {
   R e_o = 1;

@@ -2,8 +2,9 @@
 // the kernel's fraction of them does not rest on a clock the VM hides:
 //   machine/fma/lanes:4/omp:T  sustained double-precision FMA throughput of T threads
 //                              on 4-lane (256-bit) vectors, the width of the
-//                              hand-vectorised pair kernel (kernels/simd/vec.hpp)
-//   machine/fma/lanes:8/omp:T  the same on 8-lane (512-bit) vectors: the machine's peak
+//                              hand-vectorised pair kernel without AVX-512 (kernels/simd/vec.hpp)
+//   machine/fma/lanes:8/omp:T  the same on 8-lane (512-bit) vectors: the machine's peak,
+//                              and the kernel's width in double under AVX-512
 //   machine/triad/omp:T        STREAM's triad a = b + s c over three 64 MiB arrays,
 //                              far past the L3: the memory bandwidth the passes share
 // lanes:4 is registered where the build has FMA, lanes:8 where it has AVX-512

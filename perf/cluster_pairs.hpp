@@ -78,7 +78,7 @@ ClusterPairList build_cluster_pairs(const ParticleStore& s, const Box& box, doub
 void pack_clusters(ClusterPairList& list, const ParticleStore& s);
 
 // Force, heat rate and n_i of every slot, from the packed columns (the
-// formulas of kernels/pair_formulas.hpp at four lanes, as the production kernel).
+// formulas of kernels/pair_formulas.hpp at four lanes, the production kernel's width when it was measured).
 void cluster_pair_kernel(const pair::Constants& c, const Box& box, ClusterPairList& list);
 
 // Pairs a kernel of one particle against clusters would compute, had each

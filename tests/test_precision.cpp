@@ -144,7 +144,8 @@ TEST(MixedPrecision, ForceOnlyAndHeatOnlyKernelsAgreeWithTheReference) {
 // An FCC crystal (4000 sites) with sites left empty, more of them the nearer
 // x is to the box's faces: the kept fraction is 0.03 + 0.97 sin^2(pi x / L),
 // so rows hold anything from one or two entries to the full 42. Every row
-// length from 1 to 15 occurs for each of eight seeds tried.
+// length from 1 to 15 occurs for each of eight seeds tried, and from 1 to 31
+// for this one (the test checks it).
 System thinned_crystal() {
   const System full = testing::fcc_system(10, true, 1.5, 0.08);
   System s;
@@ -163,15 +164,16 @@ System thinned_crystal() {
   return s;
 }
 
-// The rows' last, partial step has its own paths: in double one block of 4
-// pairs masked to 1-3 lanes; in mixed precision two blocks, the second the
-// first again when at most 4 pairs are left, else its own, masked. Row
-// lengths 1 to 15 reach each of them with and without whole steps before.
+// The rows' last, partial step has its own paths: in double one block of N
+// pairs (8 under AVX-512, else 4) masked to 1 to N - 1 lanes; in mixed
+// precision two blocks, the second the first again when at most N pairs are
+// left, else its own, masked. Row lengths 1 to 31 reach each of them with and
+// without whole steps before, for either N.
 TEST(MixedPrecision, RowsOfEveryShortLengthAgreeWithTheReference) {
   const System s = thinned_crystal();
   const Errors mixed = evaluation_errors(s, PairModel{}, Precision::mixed);
   const std::set<std::uint32_t>& lengths = mixed.row_lengths;
-  for (std::uint32_t c = 1; c <= 15; ++c) EXPECT_TRUE(lengths.count(c)) << "no row holds " << c << " entries";
+  for (std::uint32_t c = 1; c <= 31; ++c) EXPECT_TRUE(lengths.count(c)) << "no row holds " << c << " entries";
   ASSERT_FALSE(lengths.empty());
   EXPECT_GE(*lengths.rbegin(), 40u) << "the dense side keeps nearly full rows";
   EXPECT_TRUE(mixed.within_tolerance()) << "force " << mixed.force << ", heat " << mixed.heat;

@@ -22,13 +22,13 @@ namespace {
 using V = simd::Vec<4>;
 using testing::scaled_error;
 
-// Four lanes (the mixed rows, and the double rows without AVX-512) and eight
-// (the double rows with it).
+// Four lanes (the rows without AVX-512) and eight (the rows with it). Without
+// AVX-512 the eight-lane cases run the portable code, which the kernel does not.
 template <int N>
 void expect_load_transposed_reads_each_record_into_its_lane() {
   std::vector<double> records(4 * 20);
   for (std::size_t k = 0; k < records.size(); ++k) records[k] = static_cast<double>(k);
-  const std::uint32_t j[8] = {7, 0, 3, 3, 19, 1, 12, 5};
+  const std::uint32_t j[8] = {7, 0, 3, 11, 19, 1, 12, 5};
   simd::Vec<N> a, b, c, d;
   simd::load_transposed(records.data(), j, a, b, c, d);
   for (int l = 0; l < N; ++l) {
@@ -81,6 +81,7 @@ TEST(Simd, MinAndMaxAreTheScalarTwinsLaneByLane) {
   expect_min_max_as_the_scalar_twins<simd::Vec<4>, double, 4>();
   expect_min_max_as_the_scalar_twins<simd::Vec<8>, double, 8>();
   expect_min_max_as_the_scalar_twins<simd::Vec8f, float, 8>();
+  expect_min_max_as_the_scalar_twins<simd::Vec16f, float, 16>();
 }
 
 // The largest scaled difference between the pair terms at R = Vec (L lanes of
@@ -137,19 +138,30 @@ TEST(Simd, PairTermsInEightDoubleLanesMatchTheScalarFormulas) {
             1e-13);
 }
 
-TEST(Simd, NarrowRoundsEachLaneOnceAndWidenIsExact) {
-  const V lo(V::RawVec{1.0 / 3.0, -2.5e-9, 1e30, 0.1}), hi(V::RawVec{7.0, -1.0 / 7.0, 3.0e-40, 12345.678});
-  const simd::Vec8f f = simd::narrow(lo, hi);
-  for (int l = 0; l < 4; ++l) {
-    EXPECT_EQ(f.v[l], static_cast<float>(lo.v[l])) << "lane " << l;
-    EXPECT_EQ(f.v[l + 4], static_cast<float>(hi.v[l])) << "lane " << l + 4;
+// Two blocks of N doubles into one of 2 N floats and back (N = 4: 256-bit
+// registers; N = 8: 512-bit, the mixed rows under AVX-512).
+template <int N>
+void expect_narrow_rounds_each_lane_once_and_widen_is_exact() {
+  const double values[] = {1.0 / 3.0, -2.5e-9, 1e30, 0.1, 7.0, -1.0 / 7.0, 3.0e-40, 12345.678,
+                           -0.0,      2e-45,   -1e38, 0.7, 1.0 / 9.0, 65504.1, -3.3e-20, 1e-7};
+  simd::Vec<N> lo, hi;
+  for (int l = 0; l < N; ++l) lo.v[l] = values[l], hi.v[l] = values[N + l];
+  const simd::Vec<2 * N, float> f = simd::narrow(lo, hi);
+  for (int l = 0; l < N; ++l) {
+    EXPECT_EQ(f.v[l], static_cast<float>(lo.v[l])) << N << " lanes, lane " << l;
+    EXPECT_EQ(f.v[l + N], static_cast<float>(hi.v[l])) << N << " lanes, lane " << l + N;
   }
-  V back_lo, back_hi;
+  simd::Vec<N> back_lo, back_hi;
   simd::widen(f, back_lo, back_hi);
-  for (int l = 0; l < 4; ++l) {
-    EXPECT_EQ(back_lo.v[l], static_cast<double>(f.v[l])) << "lane " << l;
-    EXPECT_EQ(back_hi.v[l], static_cast<double>(f.v[l + 4])) << "lane " << l + 4;
+  for (int l = 0; l < N; ++l) {
+    EXPECT_EQ(back_lo.v[l], static_cast<double>(f.v[l])) << N << " lanes, lane " << l;
+    EXPECT_EQ(back_hi.v[l], static_cast<double>(f.v[l + N])) << N << " lanes, lane " << l + N;
   }
+}
+
+TEST(Simd, NarrowRoundsEachLaneOnceAndWidenIsExact) {
+  expect_narrow_rounds_each_lane_once_and_widen_is_exact<4>();
+  expect_narrow_rounds_each_lane_once_and_widen_is_exact<8>();
 }
 
 TEST(Simd, PairTermsInEightFloatLanesMatchTheScalarFloatFormulas) {
@@ -161,6 +173,18 @@ TEST(Simd, PairTermsInEightFloatLanesMatchTheScalarFloatFormulas) {
   EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})), 2e-6);
   EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::m2n4, WeightKind::cubic, Validity::error>(PairModel{})), 2e-6);
   EXPECT_LT((worst_lane_error<F8, float, 8, Exponents::general, WeightKind::none, Validity::error>(general_model())),
+            2e-6);
+}
+
+TEST(Simd, PairTermsInSixteenFloatLanesMatchTheScalarFloatFormulas) {
+  // The same for the mixed rows under AVX-512.
+  using F16 = simd::Vec16f;
+  EXPECT_LT((worst_lane_error<F16, float, 16, Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 2e-6);
+  EXPECT_LT((worst_lane_error<F16, float, 16, Exponents::m2n4, WeightKind::cubic, Validity::clamp>(PairModel{})),
+            2e-6);
+  EXPECT_LT((worst_lane_error<F16, float, 16, Exponents::m2n4, WeightKind::cubic, Validity::error>(PairModel{})),
+            2e-6);
+  EXPECT_LT((worst_lane_error<F16, float, 16, Exponents::general, WeightKind::none, Validity::error>(general_model())),
             2e-6);
 }
 

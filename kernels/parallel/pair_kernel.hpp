@@ -7,8 +7,9 @@
 // Optimisations against the reference (each keeps results thread-count independent):
 //   - full lists, so each particle's sums are written by one thread, no atomics;
 //   - branch-free inner loop (masks for r < cutoff, clamped weight): for the
-//     plain physics, rows vectorised by hand four pairs at a time from packed
-//     records (pair_kernel_vec.hpp; eight at a time in mixed precision);
+//     plain physics, rows vectorised by hand eight pairs at a time under
+//     AVX-512, else four, from packed records (pair_kernel_vec.hpp; twice as
+//     many at a time in mixed precision);
 //     for the extended physics under omp simd;
 //   - features fixed at compile time: no heat, energy or psi loads unless used;
 //   - the m = 2, n = 4 shape needs only r^2;

@@ -1,7 +1,7 @@
 #pragma once
 // The parallel pair kernel for the plain physics, with each row vectorised by
 // hand: kVecLanes pairs per simd::Vec block (in mixed precision, two blocks
-// whose pair arithmetic runs as eight floats). Included only by
+// whose pair arithmetic runs as 2 kVecLanes floats). Included only by
 // pair_kernel_impl.hpp, whose pair_kernel<F> calls it for those feature sets
 // (hand_vectorised()); the extended physics keeps the omp simd loop there.
 //
@@ -30,10 +30,11 @@ namespace molten::parallel {
 // one scalar k, the full heat sum, in double or in mixed precision.
 constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended(); }
 
-// Pairs per block in double: eight, one 512-bit register, where the build has
+// Pairs per block: eight doubles, one 512-bit register, where the build has
 // AVX-512 (the benchmark machine's divider and square root take a 512-bit
 // vector in the time of a 256-bit one, docs/performance.md); four, one 256-bit
-// register, elsewhere. Mixed precision runs two blocks of four.
+// register, elsewhere. Mixed precision runs two blocks at once, their pair
+// arithmetic in 2 N floats, one register of the same width.
 #ifdef __AVX512F__
 inline constexpr int kVecLanes = 8;
 #else
@@ -59,9 +60,9 @@ template <KernelFeatures F>
 KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s) {
   static_assert(hand_vectorised(F));
   // Mixed precision: the pair's potential, weight and heat term in float, on
-  // eight pairs at once; positions, differences, membership and sums in double.
+  // 2 N pairs at once; positions, differences, membership and sums in double.
   constexpr bool mixed_precision = F.precision == Precision::mixed;
-  constexpr int N = mixed_precision ? 4 : kVecLanes;
+  constexpr int N = kVecLanes;
   using Vec = simd::Vec<N>;
   using Mask = simd::Mask<N>;
   constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
@@ -80,7 +81,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   const pair::ConstantsIn<Vec> cv = c.as<Vec>();
   const pair::GeometryIn<Vec>& g = cv.geometry;
   static_assert(!mixed_precision || !F.energy, "energies are summed by the double kernels (canonical())");
-  using VecF = simd::Vec8f;
+  using VecF = simd::Vec<2 * N, float>;
   const pair::ConstantsIn<VecF> cf = c.as<VecF>();
   const Vec zero = 0.0;
 
@@ -156,7 +157,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
 
       // Two blocks of N pairs in mixed precision: the terms of 2N pairs in one
       // float vector, taken back to double for the sums, the first block's before the second's.
-      auto tail_mixed = [&](const auto& ha, const auto& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
+      auto tail_mixed = [&](const Head& ha, const Head& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
         const Mask in_a = (ha.r2 < g.cutoff2) & live_a, in_b = (hb.r2 < g.cutoff2) & live_b;
         members = simd::select(in_a, members + 1.0, members);
         members = simd::select(in_b, members + 1.0, members);

@@ -1,5 +1,5 @@
 #pragma once
-// N doubles (or eight floats) in one register (GCC/Clang vector extensions),
+// N doubles (or 2 N floats) in one register (GCC/Clang vector extensions),
 // with the operations the pair formulas use, so that kernels/pair_formulas.hpp runs unchanged on a
 // block of N pairs. The scalar overloads of select() beside them keep the
 // same formulas plain for the reference path.
@@ -12,6 +12,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
 
 namespace molten::simd {
 
@@ -34,6 +37,13 @@ template <>
 struct Raw<8, float> {
   using type = float __attribute__((vector_size(32)));
   using mask = std::int32_t __attribute__((vector_size(32)));
+};
+// Sixteen floats in one 512-bit register: the mixed rows under AVX-512 (two
+// blocks of eight pairs at once).
+template <>
+struct Raw<16, float> {
+  using type = float __attribute__((vector_size(64)));
+  using mask = std::int32_t __attribute__((vector_size(64)));
 };
 // Four floats: only the halves narrow() joins.
 template <>
@@ -84,6 +94,7 @@ struct Vec {
 };
 
 using Vec8f = Vec<8, float>;
+using Vec16f = Vec<16, float>;
 
 template <int N, typename T>
 inline Mask<N, T> operator&(Mask<N, T> a, Mask<N, T> b) { return {a.m & b.m}; }
@@ -115,14 +126,14 @@ inline Vec<4> max(Vec<4> a, Vec<4> b) {
 }
 inline Vec<8> min(Vec<8> a, Vec<8> b) {
 #ifdef __AVX512F__
-  return Vec<8>(__builtin_ia32_minpd512_mask(a.v, b.v, Raw<8>::type{}, 0xff, 4));
+  return Vec<8>(_mm512_mask_min_pd(a.v, 0xff, a.v, b.v));  // every lane: GCC 12 warns on _mm512_min_pd's undefined source
 #else
   return Vec<8>(a.v < b.v ? a.v : b.v);
 #endif
 }
 inline Vec<8> max(Vec<8> a, Vec<8> b) {
 #ifdef __AVX512F__
-  return Vec<8>(__builtin_ia32_maxpd512_mask(a.v, b.v, Raw<8>::type{}, 0xff, 4));
+  return Vec<8>(_mm512_mask_max_pd(a.v, 0xff, a.v, b.v));
 #else
   return Vec<8>(a.v > b.v ? a.v : b.v);
 #endif
@@ -139,6 +150,20 @@ inline Vec8f max(Vec8f a, Vec8f b) {
   return Vec8f(__builtin_ia32_maxps256(a.v, b.v));
 #else
   return Vec8f(a.v > b.v ? a.v : b.v);
+#endif
+}
+inline Vec16f min(Vec16f a, Vec16f b) {
+#ifdef __AVX512F__
+  return Vec16f(_mm512_mask_min_ps(a.v, 0xffff, a.v, b.v));
+#else
+  return Vec16f(a.v < b.v ? a.v : b.v);
+#endif
+}
+inline Vec16f max(Vec16f a, Vec16f b) {
+#ifdef __AVX512F__
+  return Vec16f(_mm512_mask_max_ps(a.v, 0xffff, a.v, b.v));
+#else
+  return Vec16f(a.v > b.v ? a.v : b.v);
 #endif
 }
 inline double min(double a, double b) { return a < b ? a : b; }
@@ -194,6 +219,18 @@ inline void widen(Vec8f f, Vec<4>& lo, Vec<4>& hi) {
   hi = Vec<4>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 4, 5, 6, 7), D4));
 }
 
+// The same for two blocks of eight doubles and sixteen floats.
+inline Vec16f narrow(Vec<8> lo, Vec<8> hi) {
+  using F8 = Raw<8, float>::type;
+  const F8 a = __builtin_convertvector(lo.v, F8), b = __builtin_convertvector(hi.v, F8);
+  return Vec16f(__builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+}
+inline void widen(Vec16f f, Vec<8>& lo, Vec<8>& hi) {
+  using D8 = Raw<8, double>::type;
+  lo = Vec<8>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 0, 1, 2, 3, 4, 5, 6, 7), D8));
+  hi = Vec<8>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 8, 9, 10, 11, 12, 13, 14, 15), D8));
+}
+
 // Element l of column `col` at index j[l], for columns that have no record.
 template <int N>
 inline Vec<N> gather(const double* col, const std::uint32_t* j) {
@@ -203,11 +240,12 @@ inline Vec<N> gather(const double* col, const std::uint32_t* j) {
 }
 
 // N 32-byte records {a, b, c, d} at indices j[0..N), transposed into the
-// vectors of their a, b, c and d fields: N loads and 2N shuffles.
+// vectors of their a, b, c and d fields.
 template <int N>
 inline void load_transposed(const double* records, const std::uint32_t* j, Vec<N>& a, Vec<N>& b, Vec<N>& c,
                             Vec<N>& d);
 
+// Four records: 4 loads and 8 shuffles.
 template <>
 inline void load_transposed<4>(const double* records, const std::uint32_t* j, Vec<4>& a, Vec<4>& b, Vec<4>& c,
                                Vec<4>& d) {
@@ -224,8 +262,8 @@ inline void load_transposed<4>(const double* records, const std::uint32_t* j, Ve
   d = Vec<4>(__builtin_shufflevector(t1, t3, 2, 3, 6, 7));
 }
 
-// Eight records: pairs of them joined into 512-bit registers, then the
-// 4 x 4 blocks transposed across each pair of registers: 8 loads and 8 shuffles.
+// Eight records: joined in pairs into four 512-bit registers, then transposed
+// in 4 x 4 blocks across pairs of them: 8 loads, 4 joins and 8 shuffles.
 template <>
 inline void load_transposed<8>(const double* records, const std::uint32_t* j, Vec<8>& a, Vec<8>& b, Vec<8>& c,
                                Vec<8>& d) {
