@@ -262,8 +262,10 @@ inline void load_transposed<4>(const double* records, const std::uint32_t* j, Ve
   d = Vec<4>(__builtin_shufflevector(t1, t3, 2, 3, 6, 7));
 }
 
-// Eight records: joined in pairs into four 512-bit registers, then transposed
-// in 4 x 4 blocks across pairs of them: 8 loads, 4 joins and 8 shuffles.
+// Eight records: joined in pairs (0 with 2, 1 with 3, 4 with 6, 5 with 7)
+// into four 512-bit registers, interleaved within their 128-bit lanes, then
+// gathered by whole 128-bit lanes: 8 loads, 4 joins and 8 shuffles, none of
+// them a two-register permute (vpermt2pd), which ran 1-7 % slower (docs/performance.md).
 template <>
 inline void load_transposed<8>(const double* records, const std::uint32_t* j, Vec<8>& a, Vec<8>& b, Vec<8>& c,
                                Vec<8>& d) {
@@ -271,18 +273,19 @@ inline void load_transposed<8>(const double* records, const std::uint32_t* j, Ve
   using R = Raw<8>::type;
   R4 r[8];
   for (int l = 0; l < 8; ++l) __builtin_memcpy(&r[l], records + 4 * static_cast<std::size_t>(j[l]), sizeof(R4));
-  const R z04 = __builtin_shufflevector(r[0], r[4], 0, 1, 2, 3, 4, 5, 6, 7);  // a0 b0 c0 d0 a4 b4 c4 d4
-  const R z15 = __builtin_shufflevector(r[1], r[5], 0, 1, 2, 3, 4, 5, 6, 7);
-  const R z26 = __builtin_shufflevector(r[2], r[6], 0, 1, 2, 3, 4, 5, 6, 7);
-  const R z37 = __builtin_shufflevector(r[3], r[7], 0, 1, 2, 3, 4, 5, 6, 7);
-  const R t0 = __builtin_shufflevector(z04, z15, 0, 8, 2, 10, 4, 12, 6, 14);  // a0 a1 c0 c1 a4 a5 c4 c5
-  const R t1 = __builtin_shufflevector(z04, z15, 1, 9, 3, 11, 5, 13, 7, 15);  // b0 b1 d0 d1 b4 b5 d4 d5
-  const R t2 = __builtin_shufflevector(z26, z37, 0, 8, 2, 10, 4, 12, 6, 14);  // a2 a3 c2 c3 a6 a7 c6 c7
-  const R t3 = __builtin_shufflevector(z26, z37, 1, 9, 3, 11, 5, 13, 7, 15);  // b2 b3 d2 d3 b6 b7 d6 d7
-  a = Vec<8>(__builtin_shufflevector(t0, t2, 0, 1, 8, 9, 4, 5, 12, 13));
-  b = Vec<8>(__builtin_shufflevector(t1, t3, 0, 1, 8, 9, 4, 5, 12, 13));
-  c = Vec<8>(__builtin_shufflevector(t0, t2, 2, 3, 10, 11, 6, 7, 14, 15));
-  d = Vec<8>(__builtin_shufflevector(t1, t3, 2, 3, 10, 11, 6, 7, 14, 15));
+  const R z02 = __builtin_shufflevector(r[0], r[2], 0, 1, 2, 3, 4, 5, 6, 7);  // a0 b0 c0 d0 a2 b2 c2 d2
+  const R z13 = __builtin_shufflevector(r[1], r[3], 0, 1, 2, 3, 4, 5, 6, 7);
+  const R z46 = __builtin_shufflevector(r[4], r[6], 0, 1, 2, 3, 4, 5, 6, 7);
+  const R z57 = __builtin_shufflevector(r[5], r[7], 0, 1, 2, 3, 4, 5, 6, 7);
+  const R t0 = __builtin_shufflevector(z02, z13, 0, 8, 2, 10, 4, 12, 6, 14);  // a0 a1 c0 c1 a2 a3 c2 c3
+  const R t1 = __builtin_shufflevector(z02, z13, 1, 9, 3, 11, 5, 13, 7, 15);  // b0 b1 d0 d1 b2 b3 d2 d3
+  const R t2 = __builtin_shufflevector(z46, z57, 0, 8, 2, 10, 4, 12, 6, 14);  // a4 a5 c4 c5 a6 a7 c6 c7
+  const R t3 = __builtin_shufflevector(z46, z57, 1, 9, 3, 11, 5, 13, 7, 15);  // b4 b5 d4 d5 b6 b7 d6 d7
+  // Whole 128-bit lanes of two registers: one vshuff64x2 each.
+  a = Vec<8>(__builtin_shufflevector(t0, t2, 0, 1, 4, 5, 8, 9, 12, 13));
+  b = Vec<8>(__builtin_shufflevector(t1, t3, 0, 1, 4, 5, 8, 9, 12, 13));
+  c = Vec<8>(__builtin_shufflevector(t0, t2, 2, 3, 6, 7, 10, 11, 14, 15));
+  d = Vec<8>(__builtin_shufflevector(t1, t3, 2, 3, 6, 7, 10, 11, 14, 15));
 }
 
 }  // namespace molten::simd
