@@ -22,8 +22,7 @@ namespace {
 using V = simd::Vec<4>;
 using testing::scaled_error;
 
-// Four lanes (the rows without AVX-512) and eight (the rows with it). Without
-// AVX-512 the eight-lane cases run the portable code, which the kernel does not.
+// Four lanes (the rows without AVX-512) and eight (the rows with it).
 template <int N>
 void expect_load_transposed_reads_each_record_into_its_lane() {
   std::vector<double> records(4 * 20);
@@ -120,7 +119,7 @@ PairModel general_model() {
 }
 
 TEST(Simd, PairTermsInFourLanesMatchTheScalarFormulas) {
-  // The hand-vectorised kernel's arithmetic against the reference's, pair by
+  // The hand-vectorised kernel's arithmetic without AVX-512 against the reference's, pair by
   // pair: the same operations in the same order, so equal to rounding (FMA
   // contraction may differ).
   EXPECT_LT((worst_lane_error<V, double, 4, Exponents::m2n4, WeightKind::cubic, Validity::gas>(PairModel{})), 1e-13);
@@ -165,7 +164,7 @@ TEST(Simd, NarrowRoundsEachLaneOnceAndWidenIsExact) {
 }
 
 TEST(Simd, PairTermsInEightFloatLanesMatchTheScalarFloatFormulas) {
-  // The mixed-precision rows' arithmetic against the scalar float formulas:
+  // The mixed-precision rows' arithmetic without AVX-512 against the scalar float formulas:
   // equal to float rounding (6e-8 relative), up to FMA contraction, for
   // forces up to about 25 here (measured 2.1e-7 scaled for the first).
   using F8 = simd::Vec8f;

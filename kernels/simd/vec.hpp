@@ -32,7 +32,8 @@ struct Raw<8, double> {
   using mask = std::int64_t __attribute__((vector_size(64)));
 };
 // Eight floats in one 256-bit register: the pair arithmetic of the
-// mixed-precision rows (two blocks of four pairs at once).
+// mixed-precision rows without AVX-512 (two blocks of four pairs at once),
+// and the halves the sixteen-float narrow() joins.
 template <>
 struct Raw<8, float> {
   using type = float __attribute__((vector_size(32)));
@@ -45,7 +46,7 @@ struct Raw<16, float> {
   using type = float __attribute__((vector_size(64)));
   using mask = std::int32_t __attribute__((vector_size(64)));
 };
-// Four floats: only the halves narrow() joins.
+// Four floats: only the halves the eight-float narrow() joins.
 template <>
 struct Raw<4, float> {
   using type = float __attribute__((vector_size(16)));
