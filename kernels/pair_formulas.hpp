@@ -47,7 +47,8 @@ using Geometry = GeometryIn<double>;
 
 // Per-step constants derived from a PairModel, so the pair loop does no division
 // by parameters and no parameter lookups. Always computed in double (from());
-// the mixed-precision rows use their copy in 2 N floats (as<simd::Vec<2 * N, float>>()).
+// the mixed-precision rows, whose blocks hold N doubles, use a copy in 2 N
+// floats (as<simd::Vec<2 * N, float>>()).
 template <typename R>
 struct ConstantsIn {
   R e_o = 1;

@@ -50,9 +50,10 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   cmake --preset tsan -B "$tsan_dir"
   # Only the OpenMP tests: those registered at several thread counts (.ompN) and
   # test_thread_independence, which sets 1-4 threads itself; the rest runs on one
-  # thread and has nothing to race.
+  # thread and has nothing to race. And test_simd: this build has no AVX
+  # (MOLTEN_NATIVE=OFF), so it is the one place the portable min / max run.
   cmake --build "$tsan_dir" -j "$jobs" --target test_neighbours test_parallel_vs_reference test_heat \
-    test_extended_physics test_thread_independence race_canary
+    test_extended_physics test_thread_independence test_simd race_canary
   # Archer reports libomp's barriers, locks and tasks to TSan, so OpenMP's own
   # synchronisation is seen and needs no suppressions. Other libraries (fmt,
   # GoogleTest) are Debian's, not instrumented: their accesses are not checked.
@@ -65,6 +66,6 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   # the set further (e.g. '\.omp2$' in CI). --no-tests=error: a renamed test
   # must not make this pass vacuously.
   ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error \
-    -R "${TSAN_TESTS:-\.omp[2-9]\$|^ThreadIndependence\.}" -j "$jobs"
-  echo "sanitize: tsan: the OpenMP tests are race-free ($((SECONDS - start)) s with the build)"
+    -R "${TSAN_TESTS:-\.omp[2-9]\$|^ThreadIndependence\.|^Simd\.}" -j "$jobs"
+  echo "sanitize: tsan: the OpenMP tests are race-free and the portable SIMD tests pass ($((SECONDS - start)) s with the build)"
 fi

@@ -82,7 +82,8 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   const pair::GeometryIn<Vec>& g = cv.geometry;
   static_assert(!mixed_precision || !F.energy, "energies are summed by the double kernels (canonical())");
   using VecF = simd::Vec<2 * N, float>;
-  const pair::ConstantsIn<VecF> cf = c.as<VecF>();
+  // The constants in float, which only the mixed rows read.
+  const pair::ConstantsIn<VecF> cf = mixed_precision ? c.as<VecF>() : pair::ConstantsIn<VecF>{};
   const Vec zero = 0.0;
 
   // The same blocks as the omp simd kernel, written out. The lambdas in the

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
+#include <utility>
 #ifdef __AVX512F__
 #include <immintrin.h>
 #endif
@@ -110,62 +112,36 @@ inline float select(bool m, float a, float b) { return m ? a : b; }
 // a < b ? a : b and a > b ? a : b, lane by lane (where the comparison is
 // false, with a NaN or equal values, the result is b), with scalar twins
 // below. GCC 12 writes the vector conditional as a compare and a blend;
-// vminpd / vmaxpd (AVX) are that operation in one instruction.
-inline Vec<4> min(Vec<4> a, Vec<4> b) {
-#ifdef __AVX__
-  return Vec<4>(__builtin_ia32_minpd256(a.v, b.v));
-#else
-  return Vec<4>(a.v < b.v ? a.v : b.v);
-#endif
-}
-inline Vec<4> max(Vec<4> a, Vec<4> b) {
-#ifdef __AVX__
-  return Vec<4>(__builtin_ia32_maxpd256(a.v, b.v));
-#else
-  return Vec<4>(a.v > b.v ? a.v : b.v);
-#endif
-}
-inline Vec<8> min(Vec<8> a, Vec<8> b) {
+// vminpd / vmaxpd and vminps / vmaxps are that operation in one instruction,
+// on 256-bit registers with AVX and on 512-bit ones with AVX-512. Any other
+// width or build keeps the conditional. The 512-bit forms are the masked
+// intrinsics with every lane set: GCC 12 warns on _mm512_min_pd's undefined
+// source, and clang lacks the GCC builtin it wraps.
+template <int N, typename T>
+inline Vec<N, T> min(Vec<N, T> a, Vec<N, T> b) {
+  [[maybe_unused]] constexpr bool is_double = std::is_same_v<T, double>;  // unused where neither AVX form exists
 #ifdef __AVX512F__
-  return Vec<8>(_mm512_mask_min_pd(a.v, 0xff, a.v, b.v));  // every lane: GCC 12 warns on _mm512_min_pd's undefined source
-#else
-  return Vec<8>(a.v < b.v ? a.v : b.v);
+  if constexpr (sizeof(a.v) == 64 && is_double) return Vec<N, T>(_mm512_mask_min_pd(a.v, 0xff, a.v, b.v));
+  if constexpr (sizeof(a.v) == 64 && !is_double) return Vec<N, T>(_mm512_mask_min_ps(a.v, 0xffff, a.v, b.v));
 #endif
-}
-inline Vec<8> max(Vec<8> a, Vec<8> b) {
-#ifdef __AVX512F__
-  return Vec<8>(_mm512_mask_max_pd(a.v, 0xff, a.v, b.v));
-#else
-  return Vec<8>(a.v > b.v ? a.v : b.v);
-#endif
-}
-inline Vec8f min(Vec8f a, Vec8f b) {
 #ifdef __AVX__
-  return Vec8f(__builtin_ia32_minps256(a.v, b.v));
-#else
-  return Vec8f(a.v < b.v ? a.v : b.v);
+  if constexpr (sizeof(a.v) == 32 && is_double) return Vec<N, T>(__builtin_ia32_minpd256(a.v, b.v));
+  if constexpr (sizeof(a.v) == 32 && !is_double) return Vec<N, T>(__builtin_ia32_minps256(a.v, b.v));
 #endif
+  return Vec<N, T>(a.v < b.v ? a.v : b.v);
 }
-inline Vec8f max(Vec8f a, Vec8f b) {
+template <int N, typename T>
+inline Vec<N, T> max(Vec<N, T> a, Vec<N, T> b) {
+  [[maybe_unused]] constexpr bool is_double = std::is_same_v<T, double>;  // unused where neither AVX form exists
+#ifdef __AVX512F__
+  if constexpr (sizeof(a.v) == 64 && is_double) return Vec<N, T>(_mm512_mask_max_pd(a.v, 0xff, a.v, b.v));
+  if constexpr (sizeof(a.v) == 64 && !is_double) return Vec<N, T>(_mm512_mask_max_ps(a.v, 0xffff, a.v, b.v));
+#endif
 #ifdef __AVX__
-  return Vec8f(__builtin_ia32_maxps256(a.v, b.v));
-#else
-  return Vec8f(a.v > b.v ? a.v : b.v);
+  if constexpr (sizeof(a.v) == 32 && is_double) return Vec<N, T>(__builtin_ia32_maxpd256(a.v, b.v));
+  if constexpr (sizeof(a.v) == 32 && !is_double) return Vec<N, T>(__builtin_ia32_maxps256(a.v, b.v));
 #endif
-}
-inline Vec16f min(Vec16f a, Vec16f b) {
-#ifdef __AVX512F__
-  return Vec16f(_mm512_mask_min_ps(a.v, 0xffff, a.v, b.v));
-#else
-  return Vec16f(a.v < b.v ? a.v : b.v);
-#endif
-}
-inline Vec16f max(Vec16f a, Vec16f b) {
-#ifdef __AVX512F__
-  return Vec16f(_mm512_mask_max_ps(a.v, 0xffff, a.v, b.v));
-#else
-  return Vec16f(a.v > b.v ? a.v : b.v);
-#endif
+  return Vec<N, T>(a.v > b.v ? a.v : b.v);
 }
 inline double min(double a, double b) { return a < b ? a : b; }
 inline double max(double a, double b) { return a > b ? a : b; }
@@ -207,29 +183,32 @@ inline Mask<N> first_lanes(std::uint32_t live) {
   return {lane < static_cast<std::int64_t>(live)};
 }
 
-// Two blocks of four doubles as one of eight floats (lo in lanes 0-3), each
-// lane rounded once, and back: where the mixed-precision rows change precision.
-inline Vec8f narrow(Vec<4> lo, Vec<4> hi) {
-  using F4 = Raw<4, float>::type;
-  const F4 a = __builtin_convertvector(lo.v, F4), b = __builtin_convertvector(hi.v, F4);
-  return Vec8f(__builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7));
+namespace detail {
+// Two vectors of N lanes as one of 2 N (a in the low lanes), and lanes
+// [offset, offset + N) of one: each a single shuffle.
+template <typename V, std::size_t... I>
+inline auto join(V a, V b, std::index_sequence<I...>) {
+  return __builtin_shufflevector(a, b, I..., (I + sizeof...(I))...);
 }
-inline void widen(Vec8f f, Vec<4>& lo, Vec<4>& hi) {
-  using D4 = Raw<4, double>::type;
-  lo = Vec<4>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 0, 1, 2, 3), D4));
-  hi = Vec<4>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 4, 5, 6, 7), D4));
+template <std::size_t offset, typename V, std::size_t... I>
+inline auto part(V f, std::index_sequence<I...>) {
+  return __builtin_shufflevector(f, f, (I + offset)...);
 }
+}  // namespace detail
 
-// The same for two blocks of eight doubles and sixteen floats.
-inline Vec16f narrow(Vec<8> lo, Vec<8> hi) {
-  using F8 = Raw<8, float>::type;
-  const F8 a = __builtin_convertvector(lo.v, F8), b = __builtin_convertvector(hi.v, F8);
-  return Vec16f(__builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15));
+// Two blocks of N doubles as one of 2 N floats (lo in lanes 0 to N - 1), each
+// lane rounded once, and back: where the mixed-precision rows change precision.
+template <int N>
+inline Vec<2 * N, float> narrow(Vec<N> lo, Vec<N> hi) {
+  using F = typename Raw<N, float>::type;
+  return Vec<2 * N, float>(detail::join(__builtin_convertvector(lo.v, F), __builtin_convertvector(hi.v, F),
+                                        std::make_index_sequence<N>{}));
 }
-inline void widen(Vec16f f, Vec<8>& lo, Vec<8>& hi) {
-  using D8 = Raw<8, double>::type;
-  lo = Vec<8>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 0, 1, 2, 3, 4, 5, 6, 7), D8));
-  hi = Vec<8>(__builtin_convertvector(__builtin_shufflevector(f.v, f.v, 8, 9, 10, 11, 12, 13, 14, 15), D8));
+template <int N>
+inline void widen(Vec<2 * N, float> f, Vec<N>& lo, Vec<N>& hi) {
+  using D = typename Raw<N>::type;
+  lo = Vec<N>(__builtin_convertvector(detail::part<0>(f.v, std::make_index_sequence<N>{}), D));
+  hi = Vec<N>(__builtin_convertvector(detail::part<N>(f.v, std::make_index_sequence<N>{}), D));
 }
 
 // Element l of column `col` at index j[l], for columns that have no record.
