@@ -2,7 +2,8 @@
 # Sanitizers (docs/robustness.md):
 #   1. the `asan` preset (GCC, AddressSanitizer + UndefinedBehaviorSanitizer) runs the whole test suite;
 #   2. the `tsan` preset (clang + LLVM's libomp, ThreadSanitizer with the Archer
-#      OpenMP tool) runs every OpenMP test (those run at several thread counts).
+#      OpenMP tool) runs every OpenMP test (those run at several thread counts)
+#      and test_simd.
 # Any report fails the script. Before the tests, each runs a canary with a planted
 # bug (tests/sanitizer_canary) and fails unless the sanitizer reports it, so a
 # clean run cannot come from a setup that sees nothing.
@@ -51,7 +52,8 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   # Only the OpenMP tests: those registered at several thread counts (.ompN) and
   # test_thread_independence, which sets 1-4 threads itself; the rest runs on one
   # thread and has nothing to race. And test_simd: this build has no AVX
-  # (MOLTEN_NATIVE=OFF), so it is the one place the portable min / max run.
+  # (MOLTEN_NATIVE=OFF), so it is the one that checks the portable min / max
+  # (the vector conditional) bit for bit, at every width.
   cmake --build "$tsan_dir" -j "$jobs" --target test_neighbours test_parallel_vs_reference test_heat \
     test_extended_physics test_thread_independence test_simd race_canary
   # Archer reports libomp's barriers, locks and tasks to TSan, so OpenMP's own

@@ -35,7 +35,7 @@ struct Raw<8, double> {
 };
 // Eight floats in one 256-bit register: the pair arithmetic of the
 // mixed-precision rows without AVX-512 (two blocks of four pairs at once),
-// and the halves the sixteen-float narrow() joins.
+// and the halves narrow<8>() joins.
 template <>
 struct Raw<8, float> {
   using type = float __attribute__((vector_size(32)));
@@ -48,7 +48,7 @@ struct Raw<16, float> {
   using type = float __attribute__((vector_size(64)));
   using mask = std::int32_t __attribute__((vector_size(64)));
 };
-// Four floats: only the halves the eight-float narrow() joins.
+// Four floats: only the halves narrow<4>() joins.
 template <>
 struct Raw<4, float> {
   using type = float __attribute__((vector_size(16)));
@@ -119,6 +119,7 @@ inline float select(bool m, float a, float b) { return m ? a : b; }
 // source, and clang lacks the GCC builtin it wraps.
 template <int N, typename T>
 inline Vec<N, T> min(Vec<N, T> a, Vec<N, T> b) {
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, float>);
   [[maybe_unused]] constexpr bool is_double = std::is_same_v<T, double>;  // unused where neither AVX form exists
 #ifdef __AVX512F__
   if constexpr (sizeof(a.v) == 64 && is_double) return Vec<N, T>(_mm512_mask_min_pd(a.v, 0xff, a.v, b.v));
@@ -132,6 +133,7 @@ inline Vec<N, T> min(Vec<N, T> a, Vec<N, T> b) {
 }
 template <int N, typename T>
 inline Vec<N, T> max(Vec<N, T> a, Vec<N, T> b) {
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, float>);
   [[maybe_unused]] constexpr bool is_double = std::is_same_v<T, double>;  // unused where neither AVX form exists
 #ifdef __AVX512F__
   if constexpr (sizeof(a.v) == 64 && is_double) return Vec<N, T>(_mm512_mask_max_pd(a.v, 0xff, a.v, b.v));
