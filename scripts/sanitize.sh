@@ -49,9 +49,9 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   bash scripts/install-deps.sh clang-14 libomp-14-dev
   start=$SECONDS
   cmake --preset tsan -B "$tsan_dir"
-  # Only the OpenMP tests: those registered at several thread counts (.ompN) and
+  # The OpenMP tests: those registered at several thread counts (.ompN) and
   # test_thread_independence, which sets 1-4 threads itself; the rest runs on one
-  # thread and has nothing to race. And test_simd: this build has no AVX
+  # thread and has nothing to race. Besides them test_simd: this build has no AVX
   # (MOLTEN_NATIVE=OFF), so it is the one that checks the portable min / max
   # (the vector conditional) bit for bit, at every width.
   cmake --build "$tsan_dir" -j "$jobs" --target test_neighbours test_parallel_vs_reference test_heat \
@@ -65,9 +65,10 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1}
   canary "$tsan_dir/tests/sanitizer_canary/race_canary" "WARNING: ThreadSanitizer: data race"
   # .omp1 runs are left out: one thread has nothing to race. TSAN_TESTS narrows
-  # the set further (e.g. '\.omp2$' in CI). --no-tests=error: a renamed test
-  # must not make this pass vacuously.
+  # the set further (e.g. '\.omp2$'). --no-tests=error: a renamed test must not
+  # make this pass vacuously, so the SIMD tests run in a call of their own.
   ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error \
-    -R "${TSAN_TESTS:-\.omp[2-9]\$|^ThreadIndependence\.|^Simd\.}" -j "$jobs"
+    -R "${TSAN_TESTS:-\.omp[2-9]\$|^ThreadIndependence\.}" -j "$jobs"
+  ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error -R '^Simd\.' -j "$jobs"
   echo "sanitize: tsan: the OpenMP tests are race-free and the portable SIMD tests pass ($((SECONDS - start)) s with the build)"
 fi
