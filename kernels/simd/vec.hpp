@@ -255,10 +255,11 @@ inline void load_transposed<8>(const double* records, const std::uint32_t* j, Ve
   using R = Raw<8>::type;
   R4 r[8];
   for (int l = 0; l < 8; ++l) __builtin_memcpy(&r[l], records + 4 * static_cast<std::size_t>(j[l]), sizeof(R4));
-  const R z02 = __builtin_shufflevector(r[0], r[2], 0, 1, 2, 3, 4, 5, 6, 7);  // a0 b0 c0 d0 a2 b2 c2 d2
-  const R z13 = __builtin_shufflevector(r[1], r[3], 0, 1, 2, 3, 4, 5, 6, 7);
-  const R z46 = __builtin_shufflevector(r[4], r[6], 0, 1, 2, 3, 4, 5, 6, 7);
-  const R z57 = __builtin_shufflevector(r[5], r[7], 0, 1, 2, 3, 4, 5, 6, 7);
+  constexpr auto four = std::make_index_sequence<4>{};
+  const R z02 = detail::join(r[0], r[2], four);  // a0 b0 c0 d0 a2 b2 c2 d2
+  const R z13 = detail::join(r[1], r[3], four);
+  const R z46 = detail::join(r[4], r[6], four);
+  const R z57 = detail::join(r[5], r[7], four);
   const R t0 = __builtin_shufflevector(z02, z13, 0, 8, 2, 10, 4, 12, 6, 14);  // a0 a1 c0 c1 a2 a3 c2 c3
   const R t1 = __builtin_shufflevector(z02, z13, 1, 9, 3, 11, 5, 13, 7, 15);  // b0 b1 d0 d1 b2 b3 d2 d3
   const R t2 = __builtin_shufflevector(z46, z57, 0, 8, 2, 10, 4, 12, 6, 14);  // a4 a5 c4 c5 a6 a7 c6 c7
