@@ -15,18 +15,33 @@ const char* to_string(Scheme s) {
 
 namespace {
 
-// v += dt_kick (F/m + g - drag v), then, with Drift, x += dt_drift v; returns
-// the largest |v|^2 of the drift (0 without).
-template <bool Drift>
-double kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
+// 0 * v is +-0 for a finite v and NaN for an infinite or NaN one, so the sum of
+// these terms over the particles is NaN where any checked value may be
+// non-finite: a streaming reduction that vectorises, run every step.
+inline double probe_term(double x, double y, double z, double vx, double vy, double vz, double fx, double fy,
+                         double fz, double psi, double rate) {
+  return 0.0 * (x + y + z + vx + vy + vz + fx + fy + fz + psi + rate);
+}
+
+struct KickResult {
+  double v2_max = 0.0;  // the largest |v|^2 of the drift (0 without)
+  double probe = 0.0;   // the sum of probe_term over the particles after the kick (0 without)
+};
+
+// v += dt_kick (F/m + g - drag v); then, with Drift, x += dt_drift v; with
+// Probe, the non-finite probe of every column first_non_finite checks.
+template <bool Drift, bool Probe>
+KickResult kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
   const std::size_t n = s.size();
   double *x = s.x.data(), *y = s.y.data(), *z = s.z.data();
   double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
   const double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *m = s.mass.data();
+  const double *psi = s.psi.data(), *rate = s.heat_rate.data();
   const double gx = dt_kick * body.gravity[0], gy = dt_kick * body.gravity[1], gz = dt_kick * body.gravity[2];
   const double keep = 1.0 - dt_kick * body.drag;
-  double v2_max = 0.0;
-#pragma omp parallel for simd schedule(static) reduction(max : v2_max) if(parallel : streams_in_parallel(n))
+  double v2_max = 0.0, probe = 0.0;
+#pragma omp parallel for simd schedule(static) reduction(max : v2_max) reduction(+ : probe) \
+    if(parallel : streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
     const double a = dt_kick / m[i];
     vx[i] = keep * vx[i] + a * fx[i] + gx;
@@ -38,16 +53,23 @@ double kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const BodyFo
       z[i] += dt_drift * vz[i];
       v2_max = std::max(v2_max, vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]);
     }
+    if constexpr (Probe) {
+      probe += probe_term(x[i], y[i], z[i], vx[i], vy[i], vz[i], fx[i], fy[i], fz[i], psi[i], rate[i]);
+    }
   }
-  return v2_max;
+  return {v2_max, probe};
 }
 
 }  // namespace
 
-void kick(ParticleStore& s, double dt, const BodyForces& body) { kick_impl<false>(s, dt, 0.0, body); }
+void kick(ParticleStore& s, double dt, const BodyForces& body) { kick_impl<false, false>(s, dt, 0.0, body); }
+
+bool kick_and_probe(ParticleStore& s, double dt, const BodyForces& body) {
+  return std::isnan(kick_impl<false, true>(s, dt, 0.0, body).probe);
+}
 
 double kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body) {
-  return kick_impl<true>(s, dt_kick, dt_drift, body);
+  return kick_impl<true, false>(s, dt_kick, dt_drift, body).v2_max;
 }
 
 void heat_euler(ParticleStore& s, double dt) {
@@ -60,17 +82,15 @@ void heat_euler(ParticleStore& s, double dt) {
 
 std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
   const std::size_t n = s.size();
-  // 0 * v is +-0 for a finite v and NaN for an infinite or NaN one, so one sum
-  // tells whether any value may be non-finite: a streaming pass that
-  // vectorises, run every step. The search below runs only after a hit (or
-  // where the finite values' sum overflowed, and then finds none).
+  // The probe first; the search below runs only after a hit (or where the
+  // finite values' sum overflowed, and then finds none).
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *vx = s.vx.data(), *vy = s.vy.data(),
                *vz = s.vz.data(), *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data(), *psi = s.psi.data(),
                *rate = s.heat_rate.data();
   double probe = 0.0;
 #pragma omp parallel for simd schedule(static) reduction(+ : probe) if(parallel : streams_in_parallel(n))
   for (std::size_t i = 0; i < n; ++i) {
-    probe += 0.0 * (x[i] + y[i] + z[i] + vx[i] + vy[i] + vz[i] + fx[i] + fy[i] + fz[i] + psi[i] + rate[i]);
+    probe += probe_term(x[i], y[i], z[i], vx[i], vy[i], vz[i], fx[i], fy[i], fz[i], psi[i], rate[i]);
   }
   if (!std::isnan(probe)) return std::nullopt;
   const double* columns[] = {x, y, z, vx, vy, vz, fx, fy, fz, psi, rate};

@@ -162,8 +162,13 @@ void Simulation::step() {
   ++step_;
   time_ += dt;
   evaluate(features_);
-  if (integrator_.mechanics && verlet) kick(store_, 0.5 * dt, body);
-  check_finite();
+  // The closing kick is the step's last pass, so it probes every column
+  // check_finite checks as it goes: one pass over v and F instead of two.
+  if (integrator_.mechanics && verlet) {
+    if (kick_and_probe(store_, 0.5 * dt, body)) check_finite();
+  } else {
+    check_finite();
+  }
 }
 
 void Simulation::run(long steps) {

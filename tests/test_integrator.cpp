@@ -3,8 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <iterator>
 #include <limits>
+#include <optional>
 
+#include "core/integrator.hpp"
+#include "core/random.hpp"
 #include "core/simulation.hpp"
 #include "systems.hpp"
 
@@ -34,6 +39,80 @@ TEST(Integrator, NonFiniteStateStopsNamingStepParticleAndQuantity) {
     EXPECT_NE(what.find("particle id " + std::to_string(e.where.id)), std::string::npos) << what;
     EXPECT_NE(what.find("at step 0"), std::string::npos) << what;
     EXPECT_FALSE(std::isfinite(e.where.value));
+  }
+}
+
+// A store with forces and a heat rate set, as after an evaluation.
+testing::System kicked_system(int cells) {
+  testing::System s = testing::fcc_system(cells, true);
+  Random rng(5);
+  for (std::size_t i = 0; i < s.store.size(); ++i) {
+    s.store.fx[i] = rng.uniform(-1.0, 1.0);
+    s.store.fy[i] = rng.uniform(-1.0, 1.0);
+    s.store.fz[i] = rng.uniform(-1.0, 1.0);
+    s.store.heat_rate[i] = rng.uniform(-0.1, 0.1);
+  }
+  return s;
+}
+
+bool same_bits(const AlignedBuffer<double>& a, const AlignedBuffer<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
+  // The closing kick of a step probes the columns check_finite checks. It must
+  // change the store exactly as kick does and report every non-finite value of
+  // any column at any index, on the calling thread (6 cells: 864 particles) and
+  // on the OpenMP team (16 cells: 16,384, kStreamingParallelMin).
+  BodyForces body;
+  body.gravity = {0.0, 0.0, -0.5};
+  body.drag = 0.1;
+  const char* names[] = {"position x", "position y", "position z", "velocity x", "velocity y", "velocity z",
+                         "force x",    "force y",    "force z",    "psi",        "heat rate"};
+  for (const int cells : {6, 16}) {
+    const testing::System s = kicked_system(cells);
+    const std::size_t n = s.store.size();
+    ParticleStore plain = s.store, probed = s.store;
+    kick(plain, 0.01, body);
+    EXPECT_FALSE(kick_and_probe(probed, 0.01, body)) << n << " particles, all finite";
+    EXPECT_TRUE(same_bits(plain.vx, probed.vx) && same_bits(plain.vy, probed.vy) && same_bits(plain.vz, probed.vz))
+        << n;
+    EXPECT_TRUE(same_bits(plain.x, s.store.x) && same_bits(probed.x, s.store.x)) << "no drift, " << n;
+
+    for (std::size_t q = 0; q < std::size(names); ++q) {
+      for (const double bad : {std::numeric_limits<double>::quiet_NaN(), -std::numeric_limits<double>::infinity()}) {
+        ParticleStore t = s.store;
+        AlignedBuffer<double>* columns[] = {&t.x, &t.y, &t.z, &t.vx, &t.vy, &t.vz, &t.fx, &t.fy, &t.fz,
+                                            &t.psi, &t.heat_rate};
+        const std::size_t at = n - 1 - 37 * q;
+        (*columns[q])[at] = bad;
+        ASSERT_TRUE(kick_and_probe(t, 0.01, body)) << names[q] << " = " << bad << " at " << at << " of " << n;
+        const std::optional<NonFinite> found = first_non_finite(t);
+        ASSERT_TRUE(found.has_value()) << names[q];
+        EXPECT_EQ(found->index, at) << names[q];
+        // A non-finite force makes the kicked velocity non-finite too, and the
+        // velocity is reported first.
+        const std::size_t reported = q >= 6 && q < 9 ? q - 3 : q;
+        EXPECT_EQ(found->quantity, names[reported]) << names[q] << " = " << bad;
+      }
+    }
+
+    // Finite before the kick, infinite after it: the probe reads the new velocity.
+    ParticleStore overflow = s.store;
+    overflow.fy[3] = 1e308;
+    overflow.mass[3] = 1e-10;
+    ASSERT_TRUE(std::isfinite(overflow.vy[3]));
+    EXPECT_TRUE(kick_and_probe(overflow, 0.01, body)) << n;
+    const std::optional<NonFinite> found = first_non_finite(overflow);
+    ASSERT_TRUE(found.has_value());
+    EXPECT_EQ(found->index, 3u);
+    EXPECT_EQ(found->quantity, "velocity y");
+
+    // Finite values whose sum overflows: the probe may fire, and the search then finds nothing.
+    ParticleStore large = s.store;
+    large.x[5] = large.y[5] = 1.5e308;
+    EXPECT_TRUE(kick_and_probe(large, 0.01, body)) << "0 * (1.5e308 + 1.5e308) is NaN";
+    EXPECT_FALSE(first_non_finite(large).has_value());
   }
 }
 
