@@ -16,7 +16,12 @@ target_compile_options(molten_flags INTERFACE
   # so sums keep their order and results stay thread-count independent.
   -fno-trapping-math
   # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105651).
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
+  # Without AVX (MOLTEN_NATIVE=OFF) GCC notes that passing a 256- or 512-bit
+  # vector changes the calling convention. The functions that take or return
+  # simd vectors are inline or file-local, never called across separately
+  # compiled code, so no call is affected.
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 if(MOLTEN_NATIVE)
   target_compile_options(molten_flags INTERFACE -march=native)
