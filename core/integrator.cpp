@@ -62,8 +62,6 @@ KickResult kick_impl(ParticleStore& s, double dt_kick, double dt_drift, const Bo
 
 }  // namespace
 
-void kick(ParticleStore& s, double dt, const BodyForces& body) { kick_impl<false, false>(s, dt, 0.0, body); }
-
 bool kick_and_probe(ParticleStore& s, double dt, const BodyForces& body) {
   return std::isnan(kick_impl<false, true>(s, dt, 0.0, body).probe);
 }

@@ -24,12 +24,11 @@ struct BodyForces {
   double drag = 0.0;
 };
 
-// v += dt (F / m + g - drag v).
-void kick(ParticleStore& s, double dt, const BodyForces& body);
-// The kick, and in the same pass first_non_finite's probe of every column it
-// checks, read after the kick: false where all are finite, true where one may
-// not be (first_non_finite then says which, or finds none where only the
-// probe's sum of finite values overflowed). For a kick that is a step's last pass.
+// The kick v += dt (F / m + g - drag v), and in the same pass first_non_finite's
+// probe of every column it checks, read after the kick: false where all are
+// finite, true where one may not be (first_non_finite then says which, or
+// finds none where only the probe's sum of finite values overflowed). For a
+// kick that is a step's last pass: velocity Verlet's closing one.
 bool kick_and_probe(ParticleStore& s, double dt, const BodyForces& body);
 // The kick with dt_kick, then x += dt_drift v, in one pass. Returns the
 // largest |v|^2 of the drift, for the blow-up check of Simulation::step.

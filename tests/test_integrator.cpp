@@ -61,9 +61,10 @@ bool same_bits(const AlignedBuffer<double>& a, const AlignedBuffer<double>& b) {
 
 TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
   // The closing kick of a step probes the columns check_finite checks. It must
-  // change the store exactly as kick does and report every non-finite value of
-  // any column at any index, on the calling thread (6 cells: 864 particles) and
-  // on the OpenMP team (16 cells: 16,384, kStreamingParallelMin).
+  // change the store exactly as a kick without drift does and report a
+  // non-finite value of any column, at indices spread over the store (the
+  // first and last included), on the calling thread (6 cells: 864 particles)
+  // and on the OpenMP team (16 cells: 16,384, kStreamingParallelMin).
   BodyForces body;
   body.gravity = {0.0, 0.0, -0.5};
   body.drag = 0.1;
@@ -73,7 +74,7 @@ TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
     const testing::System s = kicked_system(cells);
     const std::size_t n = s.store.size();
     ParticleStore plain = s.store, probed = s.store;
-    kick(plain, 0.01, body);
+    kick_drift(plain, 0.01, 0.0, body);
     EXPECT_FALSE(kick_and_probe(probed, 0.01, body)) << n << " particles, all finite";
     EXPECT_TRUE(same_bits(plain.vx, probed.vx) && same_bits(plain.vy, probed.vy) && same_bits(plain.vz, probed.vz))
         << n;
@@ -84,7 +85,7 @@ TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
         ParticleStore t = s.store;
         AlignedBuffer<double>* columns[] = {&t.x, &t.y, &t.z, &t.vx, &t.vy, &t.vz, &t.fx, &t.fy, &t.fz,
                                             &t.psi, &t.heat_rate};
-        const std::size_t at = n - 1 - 37 * q;
+        const std::size_t at = q * (n - 1) / (std::size(names) - 1);
         (*columns[q])[at] = bad;
         ASSERT_TRUE(kick_and_probe(t, 0.01, body)) << names[q] << " = " << bad << " at " << at << " of " << n;
         const std::optional<NonFinite> found = first_non_finite(t);
@@ -101,18 +102,49 @@ TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
     ParticleStore overflow = s.store;
     overflow.fy[3] = 1e308;
     overflow.mass[3] = 1e-10;
-    ASSERT_TRUE(std::isfinite(overflow.vy[3]));
+    ASSERT_FALSE(first_non_finite(overflow).has_value());
     EXPECT_TRUE(kick_and_probe(overflow, 0.01, body)) << n;
     const std::optional<NonFinite> found = first_non_finite(overflow);
     ASSERT_TRUE(found.has_value());
     EXPECT_EQ(found->index, 3u);
     EXPECT_EQ(found->quantity, "velocity y");
 
-    // Finite values whose sum overflows: the probe may fire, and the search then finds nothing.
+    // Finite values whose sum overflows (x + y first): the probe fires, and the search then finds nothing.
     ParticleStore large = s.store;
     large.x[5] = large.y[5] = 1.5e308;
     EXPECT_TRUE(kick_and_probe(large, 0.01, body)) << "0 * (1.5e308 + 1.5e308) is NaN";
     EXPECT_FALSE(first_non_finite(large).has_value());
+  }
+}
+
+TEST(Integrator, NonFiniteHeatRateInARunStopsItsStep) {
+  // A region source of infinite power from t = 2.5 dt: the heat rate of the
+  // particles in it turns infinite in the evaluation of step 3, after every
+  // pass of the step but velocity Verlet's closing kick, whose probe must
+  // catch it; symplectic Euler's separate check must too.
+  for (const Scheme scheme : {Scheme::velocity_verlet, Scheme::symplectic_euler}) {
+    const testing::System s = testing::fcc_system(5, true);
+    IntegratorSettings integrator;
+    integrator.scheme = scheme;
+    RegionSource source;
+    source.centre = 0.5 * (s.box.lo() + s.box.hi());
+    source.radius = 1.0;
+    source.power = std::numeric_limits<double>::infinity();
+    source.start = 2.5 * integrator.dt;
+    Environment environment;
+    environment.heat.regions.push_back(source);
+    Simulation sim(s.store, s.box, PairModel{}, integrator, NeighbourSettings{}, Path::parallel, environment);
+    try {
+      sim.run(10);
+      FAIL() << to_string(scheme) << ": the run should have stopped";
+    } catch (const NonFiniteError& e) {
+      EXPECT_EQ(e.step, 3) << to_string(scheme);
+      EXPECT_EQ(e.where.quantity, "heat rate") << to_string(scheme);
+      std::size_t first = 0;
+      while (first < sim.store().size() && !source.contains(sim.store().position(first))) ++first;
+      ASSERT_LT(first, sim.store().size()) << "the source holds a particle";
+      EXPECT_EQ(e.where.id, sim.store().id[first]) << to_string(scheme) << ": the first particle in the source";
+    }
   }
 }
 
