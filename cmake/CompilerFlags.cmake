@@ -18,9 +18,10 @@ target_compile_options(molten_flags INTERFACE
   # GCC 12 reports std::string concatenation as overlapping memcpy (GCC bug 105651).
   $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   # Without AVX (MOLTEN_NATIVE=OFF) GCC notes that passing a 256- or 512-bit
-  # vector changes the calling convention. The functions that take or return
-  # simd vectors are inline or file-local, never called across separately
-  # compiled code, so no call is affected.
+  # vector changes the calling convention between code compiled with and
+  # without AVX. Every molten unit is compiled with these same flags, and the
+  # functions that take or return simd vectors are inline or file-local, so
+  # no call crosses such a boundary.
   $<$<CXX_COMPILER_ID:GNU>:-Wno-psabi>)
 
 if(MOLTEN_NATIVE)

@@ -2,7 +2,8 @@
 # Sanitizers (docs/robustness.md):
 #   1. the `asan` preset (GCC, AddressSanitizer + UndefinedBehaviorSanitizer) runs the whole test suite;
 #   2. the `tsan` preset (clang + LLVM's libomp, ThreadSanitizer with the Archer
-#      OpenMP tool) runs every OpenMP test (those run at several thread counts).
+#      OpenMP tool) runs every OpenMP test (those run at several thread counts),
+#      and test_simd as clang compiles it without AVX.
 # Any report fails the script. Before the tests, each runs a canary with a planted
 # bug (tests/sanitizer_canary) and fails unless the sanitizer reports it, so a
 # clean run cannot come from a setup that sees nothing.
@@ -50,9 +51,12 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   cmake --preset tsan -B "$tsan_dir"
   # The OpenMP tests: those registered at several thread counts (.ompN) and
   # test_thread_independence, which sets 1-4 threads itself; the rest runs on one
-  # thread and has nothing to race.
+  # thread and has nothing to race. Besides them test_simd: this is CI's one
+  # clang build that runs tests, and it has no AVX (MOLTEN_NATIVE=OFF), so it
+  # checks the portable min / max and shuffles as clang compiles them
+  # (`test.sh portable` checks GCC's).
   cmake --build "$tsan_dir" -j "$jobs" --target test_neighbours test_parallel_vs_reference test_heat \
-    test_extended_physics test_thread_independence race_canary
+    test_extended_physics test_thread_independence test_simd race_canary
   # Archer reports libomp's barriers, locks and tasks to TSan, so OpenMP's own
   # synchronisation is seen and needs no suppressions. Other libraries (fmt,
   # GoogleTest) are Debian's, not instrumented: their accesses are not checked.
@@ -63,8 +67,9 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   canary "$tsan_dir/tests/sanitizer_canary/race_canary" "WARNING: ThreadSanitizer: data race"
   # .omp1 runs are left out: one thread has nothing to race. TSAN_TESTS narrows
   # the set further (e.g. '\.omp2$'). --no-tests=error: a renamed test must not
-  # make this pass vacuously.
+  # make this pass vacuously, so the SIMD tests run in a call of their own.
   ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error \
     -R "${TSAN_TESTS:-\.omp[2-9]\$|^ThreadIndependence\.}" -j "$jobs"
-  echo "sanitize: tsan: the OpenMP tests are race-free ($((SECONDS - start)) s with the build)"
+  ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error -R '^Simd\.' -j "$jobs"
+  echo "sanitize: tsan: the OpenMP tests are race-free and the SIMD tests pass as clang compiles them ($((SECONDS - start)) s with the build)"
 fi
