@@ -9,7 +9,7 @@
 # clean run cannot come from a setup that sees nothing.
 # Installs clang and libomp from Debian when missing.
 # Build folders: ASAN_DIR (default build/asan) and TSAN_DIR (default build/tsan);
-# TSAN_TESTS: a ctest regex for a smaller TSan set.
+# TSAN_TESTS: a ctest regex for a smaller set of OpenMP tests (the SIMD tests always run).
 # Usage: bash scripts/sanitize.sh [asan|tsan]   (default: both)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -71,5 +71,5 @@ if [ "$which" = all ] || [ "$which" = tsan ]; then
   ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error \
     -R "${TSAN_TESTS:-\.omp[2-9]\$|^ThreadIndependence\.}" -j "$jobs"
   ctest --test-dir "$tsan_dir" --output-on-failure --no-tests=error -R '^Simd\.' -j "$jobs"
-  echo "sanitize: tsan: the OpenMP tests are race-free and the SIMD tests pass as clang compiles them ($((SECONDS - start)) s with the build)"
+  echo "sanitize: tsan: OpenMP tests race-free, SIMD tests pass ($((SECONDS - start)) s with the build)"
 fi

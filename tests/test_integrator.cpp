@@ -136,7 +136,7 @@ TEST(Integrator, NonFiniteHeatRateInARunStopsItsStep) {
     Simulation sim(s.store, s.box, PairModel{}, integrator, NeighbourSettings{}, Path::parallel, environment);
     try {
       sim.run(10);
-      FAIL() << to_string(scheme) << ": the run should have stopped";
+      ADD_FAILURE() << to_string(scheme) << ": the run should have stopped";
     } catch (const NonFiniteError& e) {
       EXPECT_EQ(e.step, 3) << to_string(scheme);
       EXPECT_EQ(e.where.quantity, "heat rate") << to_string(scheme);
