@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -20,6 +19,7 @@
 #endif
 
 #include "aligned_buffer.hpp"
+#include "block_claims.hpp"
 #include "streaming_pass.hpp"
 
 namespace molten {
@@ -344,29 +344,6 @@ class alignas(kCacheLine) RowBuffer {
   std::size_t staged_ = 0;  // the staged row's reservation; 0 while rows go in place
 };
 
-// The blocks not yet scanned, [front, back), in one word so that taking one
-// from either end is a single compare-and-swap. Thread 0 takes them in order
-// from the front, the others from the back, until the two ends meet.
-class BlockClaims {
- public:
-  explicit BlockClaims(std::size_t blocks) : unclaimed_(std::uint64_t{blocks} << 32) {}
-  // The block taken, or `none` when every block is taken.
-  std::size_t take(bool from_front, std::size_t none) {
-    std::uint64_t s = unclaimed_.load(std::memory_order_relaxed);
-    for (;;) {
-      const std::uint64_t front = s & 0xffffffffu, back = s >> 32;
-      if (front >= back) return none;
-      const std::uint64_t next = from_front ? s + 1 : s - (std::uint64_t{1} << 32);
-      if (unclaimed_.compare_exchange_weak(s, next, std::memory_order_relaxed)) {
-        return static_cast<std::size_t>(from_front ? front : back - 1);
-      }
-    }
-  }
-
- private:
-  std::atomic<std::uint64_t> unclaimed_;
-};
-
 }  // namespace
 
 void NeighbourList::build_lists(const double* x, const double* y, const double* z, std::size_t n,
@@ -466,7 +443,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   for (std::size_t t = 1; t < buffers.size(); ++t) buffers[t].reserve(previous / buffers.size() + previous / 16);
   std::vector<const std::uint32_t*> block_rows(blocks);
   std::vector<std::size_t> block_base(blocks + 1, 0);
-  BlockClaims claims(blocks);
+  BlockClaims claims(0, blocks);
   offsets_.assign(n + 1, 0);
   wraps_.resize(n);
   // Last, after every allocation that may throw before the scan.

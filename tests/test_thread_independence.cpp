@@ -4,8 +4,12 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <atomic>
+#include <cmath>
 #include <cstring>
+#include <vector>
 
+#include "core/block_claims.hpp"
 #include "core/simulation.hpp"
 #include "core/streaming_pass.hpp"
 #include "systems.hpp"
@@ -69,6 +73,79 @@ TEST(ThreadIndependence, StreamingPassesInParallelBitwise) {
   ASSERT_TRUE(streams_in_parallel(4 * 16 * 16 * 16));
   ASSERT_FALSE(streams_in_parallel(4 * 8 * 8 * 8));
   expect_thread_count_independent(PairModel{}, 16, 12);
+}
+
+// The pair kernels' rows (core/block_claims.hpp): a team of `team` threads
+// takes blocks of `rows_per_block` from ranges made for `owners` threads;
+// every block must be taken exactly once, whoever takes it. With
+// `first_waits`, thread 0 takes nothing until the others are done, so they
+// take its whole range from the back.
+std::vector<int> times_taken(std::size_t rows, std::size_t rows_per_block, int owners, int team, bool first_waits) {
+  OwnedBlocks claims(rows, rows_per_block, owners);
+  std::vector<std::atomic<int>> taken(claims.blocks() + 1);
+  std::atomic<int> done{0};
+#pragma omp parallel num_threads(team)
+  {
+    const int thread = omp_get_thread_num();
+    if (first_waits && thread == 0) {
+      while (done.load() < omp_get_num_threads() - 1) {
+      }
+    }
+    for (std::size_t b; (b = claims.take(thread)) < claims.blocks();) taken[b].fetch_add(1);
+    done.fetch_add(1);
+  }
+  return {taken.begin(), taken.end()};
+}
+
+TEST(ThreadIndependence, OwnedBlocksTakeEveryBlockOnce) {
+  struct Case {
+    std::size_t rows, rows_per_block;
+    int owners, team;
+  };
+  for (const Case c : {Case{0, 64, 2, 2}, {1, 64, 2, 2}, {32000, 1024, 2, 2}, {256000, 1024, 2, 2}, {1000, 64, 3, 3},
+                       {5000, 64, 4, 4}, {100, 64, 8, 4}, {32000, 1024, 2, 4}, {32000, 1024, 4, 2}, {4097, 1024, 1, 3}}) {
+    for (bool first_waits : {false, true}) {
+      SCOPED_TRACE(::testing::Message() << c.rows << " rows, " << c.rows_per_block << " per block, " << c.owners
+                                      << " owners, a team of " << c.team << (first_waits ? ", thread 0 late" : ""));
+      const std::vector<int> taken = times_taken(c.rows, c.rows_per_block, c.owners, c.team, first_waits);
+      const std::size_t blocks = (c.rows + c.rows_per_block - 1) / c.rows_per_block;
+      ASSERT_EQ(taken.size(), blocks + 1);
+      for (std::size_t b = 0; b < blocks; ++b) EXPECT_EQ(taken[b], 1) << "block " << b;
+      EXPECT_EQ(taken[blocks], 0) << "blocks() itself was handed out";
+    }
+  }
+}
+
+// Each thread owns the blocks over the rows the streaming passes'
+// schedule(static) gives it, as this OpenMP runtime splits them, to within
+// half a block at each end; on its own, a thread takes them in order first.
+TEST(ThreadIndependence, OwnedBlocksFollowTheStaticSchedule) {
+  for (int threads : {1, 2, 3, 4, 7}) {
+    for (const std::size_t rows : {std::size_t{32000}, std::size_t{256000}, std::size_t{1000003}}) {
+      const std::size_t rows_per_block = 1024;
+      SCOPED_TRACE(::testing::Message() << threads << " threads, " << rows << " rows");
+      std::vector<int> owner(rows, -1);
+#pragma omp parallel for schedule(static) num_threads(threads)
+      for (std::size_t i = 0; i < rows; ++i) owner[i] = omp_get_thread_num();
+      std::vector<std::size_t> share_begin(static_cast<std::size_t>(threads) + 1, rows);
+      for (std::size_t i = rows; i-- > 0;) share_begin[static_cast<std::size_t>(owner[i])] = i;
+
+      const OwnedBlocks layout(rows, rows_per_block, threads);
+      EXPECT_EQ(layout.first_block(0), 0u);
+      EXPECT_EQ(layout.first_block(threads), layout.blocks());
+      for (int t = 1; t < threads; ++t) {
+        const double off = static_cast<double>(layout.first_block(t) * rows_per_block) -
+                           static_cast<double>(share_begin[static_cast<std::size_t>(t)]);
+        EXPECT_LE(std::abs(off), rows_per_block / 2.0) << "thread " << t;
+      }
+      for (int t = 0; t < threads; ++t) {
+        OwnedBlocks alone(rows, rows_per_block, threads);
+        for (std::size_t b = layout.first_block(t); b < layout.first_block(t + 1); ++b) {
+          EXPECT_EQ(alone.take(t), b) << "thread " << t;
+        }
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -4,11 +4,14 @@
 // double or mixed precision, runs pair_kernel_vec.hpp's hand-vectorised rows;
 // the extended physics (double only) runs the omp simd loop below.
 
+#include <omp.h>
+
 #include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
 
+#include "core/block_claims.hpp"
 #include "kernels/parallel/kernel_table.hpp"
 #include "kernels/parallel/pair_kernel.hpp"
 #include "kernels/parallel/pair_kernel_vec.hpp"
@@ -51,8 +54,10 @@ KernelResult pair_kernel_omp_simd(const pair::Constants& c, const pair::MixingTa
   const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
 
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t b = 0; b < blocks; ++b) {
+  // Each thread runs its own rows first (OwnedBlocks, core/block_claims.hpp).
+  OwnedBlocks claims(n, rows_per_block, omp_get_max_threads());
+#pragma omp parallel
+  for (std::size_t b; (b = claims.take(omp_get_thread_num())) < blocks;) {
     double energy_b = 0.0;
     const std::size_t end = std::min(n, (b + 1) * rows_per_block);
     for (std::size_t i = b * rows_per_block; i < end; ++i) {

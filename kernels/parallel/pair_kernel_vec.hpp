@@ -15,11 +15,14 @@
 // fixed order (lane sums, then horizontal_sum()), written by the one
 // thread that owns the row, and energies are summed per energy_block().
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <type_traits>
 #include <vector>
 
+#include "core/block_claims.hpp"
 #include "core/streaming_pass.hpp"
 #include "kernels/parallel/pair_kernel.hpp"
 #include "kernels/simd/vec.hpp"
@@ -93,8 +96,10 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
 
-#pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t b = 0; b < blocks; ++b) {
+  // Each thread runs its own rows first (OwnedBlocks, core/block_claims.hpp).
+  OwnedBlocks claims(n, rows_per_block, omp_get_max_threads());
+#pragma omp parallel
+  for (std::size_t b; (b = claims.take(omp_get_thread_num())) < blocks;) {
     double energy_b = 0.0;
     const std::size_t end = std::min(n, (b + 1) * rows_per_block);
     for (std::size_t i = b * rows_per_block; i < end; ++i) {
