@@ -4,6 +4,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 add_library(molten_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/builtin_scenes.cpp
+  block_claims.cpp
   box.cpp
   cell_grid.cpp
   heat_sources.cpp

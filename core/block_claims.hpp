@@ -4,6 +4,7 @@
 // per thread, each taken by its owner first.
 
 #include <atomic>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -32,15 +33,22 @@ class BlockClaims {
   }
 
  private:
-  static std::uint64_t word(std::size_t front, std::size_t back) { return std::uint64_t{back} << 32 | front; }
+  static std::uint64_t word(std::size_t front, std::size_t back) {
+    assert(front <= back && back <= 0xffffffffu);
+    return std::uint64_t{back} << 32 | front;
+  }
   std::atomic<std::uint64_t> unclaimed_;
 };
 
-// The blocks of `rows` rows, `rows_per_block` each, as the pair kernels share
-// them: thread t owns the blocks over the rows that schedule(static) gives it
-// in the streaming passes (contiguous shares in thread order, the first
-// rows % threads one row longer, as GCC's libgomp splits them), takes them
-// from the front, and then takes the other threads' from the back.
+// The blocks of `rows` rows, `rows_per_block` (> 0) each, as the pair
+// kernels share them: thread t owns the blocks over the rows that
+// schedule(static) gives it in the streaming passes (contiguous shares in
+// thread order, the first rows % threads one row longer, as GCC's libgomp
+// splits them; LLVM's libomp gives each ceil(rows / threads) and the last the
+// rest, at most threads - 1 rows away, which the rounding to whole blocks
+// mostly absorbs), takes them from the front, and then takes the other
+// threads' from the back. Below kStreamingParallelMin rows the passes run on
+// one thread (core/streaming_pass.hpp), and there is no such locality to keep.
 //
 // Why: on the benchmark VM a cache line last written by the other core costs
 // about six times a local one (docs/performance.md, "The kernel's rows stay
@@ -53,42 +61,17 @@ class BlockClaims {
 // row's own, and per-block energies are stored by block.
 class OwnedBlocks {
  public:
-  OwnedBlocks(std::size_t rows, std::size_t rows_per_block, int threads)
-      : threads_(threads < 1 ? 1 : threads),
-        blocks_((rows + rows_per_block - 1) / rows_per_block),
-        ranges_(std::make_unique<Range[]>(static_cast<std::size_t>(threads_))),
-        first_(static_cast<std::size_t>(threads_) + 1) {
-    const std::size_t t_count = static_cast<std::size_t>(threads_);
-    const std::size_t share = rows / t_count, longer = rows % t_count;
-    std::size_t front = 0;
-    for (std::size_t t = 0; t < t_count; ++t) {
-      const std::size_t row_end = (t + 1) * share + (t + 1 < longer ? t + 1 : longer);
-      // The block boundary nearest the share's end; the last share takes the rest.
-      const std::size_t back = t + 1 == t_count ? blocks_ : (row_end + rows_per_block / 2) / rows_per_block;
-      ranges_[t].claims.reset(front, back);
-      first_[t + 1] = front = back;
-    }
-  }
+  OwnedBlocks(std::size_t rows, std::size_t rows_per_block, int threads);
 
   [[nodiscard]] std::size_t blocks() const { return blocks_; }
   // The first block `thread` owns: within half a block of its share's first row.
   [[nodiscard]] std::size_t first_block(int thread) const { return first_[static_cast<std::size_t>(thread)]; }
 
   // The next block for `thread` (any thread number: one past the owners only
-  // steals), or blocks() when every block is taken.
-  std::size_t take(int thread) {
-    const std::size_t none = blocks_;
-    const std::size_t own = static_cast<std::size_t>(thread), t_count = static_cast<std::size_t>(threads_);
-    if (own < t_count) {
-      if (const std::size_t b = ranges_[own].claims.take(true, none); b != none) return b;
-    }
-    for (std::size_t k = 1; k <= t_count; ++k) {
-      const std::size_t victim = (own + k) % t_count;
-      if (victim == own) continue;
-      if (const std::size_t b = ranges_[victim].claims.take(false, none); b != none) return b;
-    }
-    return none;
-  }
+  // steals), or blocks() when every block is taken. Out of line: inlined into
+  // the kernels' rows, its compare-and-swap loop made GCC 12 schedule the
+  // force-only and mixed-precision rows 10-15 % slower (docs/performance.md).
+  std::size_t take(int thread);
 
  private:
   // One cache line per range: the owners take from their fronts at once.

@@ -82,17 +82,20 @@ TEST(ThreadIndependence, StreamingPassesInParallelBitwise) {
 // take its whole range from the back.
 std::vector<int> times_taken(std::size_t rows, std::size_t rows_per_block, int owners, int team, bool first_waits) {
   OwnedBlocks claims(rows, rows_per_block, owners);
-  std::vector<std::atomic<int>> taken(claims.blocks() + 1);
-  std::atomic<int> done{0};
+  std::vector<std::atomic<int>> taken(claims.blocks());
 #pragma omp parallel num_threads(team)
   {
     const int thread = omp_get_thread_num();
-    if (first_waits && thread == 0) {
-      while (done.load() < omp_get_num_threads() - 1) {
-      }
+    auto take_all = [&] {
+      for (std::size_t b; (b = claims.take(thread)) < claims.blocks();) taken[b].fetch_add(1);
+    };
+    if (first_waits) {
+      if (thread != 0) take_all();
+#pragma omp barrier
+      if (thread == 0) take_all();
+    } else {
+      take_all();
     }
-    for (std::size_t b; (b = claims.take(thread)) < claims.blocks();) taken[b].fetch_add(1);
-    done.fetch_add(1);
   }
   return {taken.begin(), taken.end()};
 }
@@ -109,9 +112,8 @@ TEST(ThreadIndependence, OwnedBlocksTakeEveryBlockOnce) {
                                       << " owners, a team of " << c.team << (first_waits ? ", thread 0 late" : ""));
       const std::vector<int> taken = times_taken(c.rows, c.rows_per_block, c.owners, c.team, first_waits);
       const std::size_t blocks = (c.rows + c.rows_per_block - 1) / c.rows_per_block;
-      ASSERT_EQ(taken.size(), blocks + 1);
+      ASSERT_EQ(taken.size(), blocks);
       for (std::size_t b = 0; b < blocks; ++b) EXPECT_EQ(taken[b], 1) << "block " << b;
-      EXPECT_EQ(taken[blocks], 0) << "blocks() itself was handed out";
     }
   }
 }
@@ -125,8 +127,15 @@ TEST(ThreadIndependence, OwnedBlocksFollowTheStaticSchedule) {
       const std::size_t rows_per_block = 1024;
       SCOPED_TRACE(::testing::Message() << threads << " threads, " << rows << " rows");
       std::vector<int> owner(rows, -1);
-#pragma omp parallel for schedule(static) num_threads(threads)
-      for (std::size_t i = 0; i < rows; ++i) owner[i] = omp_get_thread_num();
+      int team = 0;
+#pragma omp parallel num_threads(threads)
+      {
+#pragma omp single
+        team = omp_get_num_threads();
+#pragma omp for schedule(static)
+        for (std::size_t i = 0; i < rows; ++i) owner[i] = omp_get_thread_num();
+      }
+      if (team != threads) GTEST_SKIP() << "the runtime gave " << team << " of " << threads << " threads";
       std::vector<std::size_t> share_begin(static_cast<std::size_t>(threads) + 1, rows);
       for (std::size_t i = rows; i-- > 0;) share_begin[static_cast<std::size_t>(owner[i])] = i;
 
@@ -138,10 +147,15 @@ TEST(ThreadIndependence, OwnedBlocksFollowTheStaticSchedule) {
                            static_cast<double>(share_begin[static_cast<std::size_t>(t)]);
         EXPECT_LE(std::abs(off), rows_per_block / 2.0) << "thread " << t;
       }
+      // Alone, a thread takes its own blocks in order, then the next thread's from the back.
       for (int t = 0; t < threads; ++t) {
         OwnedBlocks alone(rows, rows_per_block, threads);
         for (std::size_t b = layout.first_block(t); b < layout.first_block(t + 1); ++b) {
           EXPECT_EQ(alone.take(t), b) << "thread " << t;
+        }
+        if (threads > 1) {
+          const int next = (t + 1) % threads;
+          EXPECT_EQ(alone.take(t), layout.first_block(next + 1) - 1) << "thread " << t << " stealing";
         }
       }
     }

@@ -41,8 +41,8 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
 // n_i = |N_i| for every particle: the pass the symmetric heat norm needs first.
 void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
 
-// Rows per block, the unit of the kernels' dynamic schedule and of their
-// energy sum: a function of n alone, so that the summation tree does not
+// Rows per block, the unit the kernels' threads take (OwnedBlocks) and of
+// their energy sum: a function of n alone, so that the summation tree does not
 // depend on the thread count. 1024 rows, or fewer where n holds fewer than 16
 // blocks of 1024, to keep 9 to 16 blocks (at least 64 rows each), so that a
 // small scene still has blocks enough to balance:
