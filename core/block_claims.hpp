@@ -50,9 +50,9 @@ class BlockClaims {
 // threads' from the back. Below kStreamingParallelMin rows the passes run on
 // one thread (core/streaming_pass.hpp), and there is no such locality to keep.
 //
-// Why: on the benchmark VM a cache line last written by the other core costs
-// about six times a local one (docs/performance.md, "The kernel's rows stay
-// with their thread"). Under schedule(dynamic) the rows went to the threads
+// Why: on the benchmark VM a pass over lines the other core wrote last took
+// about six times as long as over its own (docs/performance.md, "The
+// kernel's rows stay with their thread"). Under schedule(dynamic) the rows went to the threads
 // at random each call, so the packing of the records and the passes after the
 // kernel read half their lines from the other core; under schedule(static)
 // the slower vCPU kept the other waiting. Here only the stolen tail moves.
@@ -69,8 +69,8 @@ class OwnedBlocks {
 
   // The next block for `thread` (any thread number: one past the owners only
   // steals), or blocks() when every block is taken. Out of line: inlined into
-  // the kernels' rows, its compare-and-swap loop made GCC 12 schedule the
-  // force-only and mixed-precision rows 10-15 % slower (docs/performance.md).
+  // the kernels' rows, it made the force-only and mixed-precision rows
+  // 10-15 % slower under GCC 12 (docs/performance.md).
   std::size_t take(int thread);
 
  private:
