@@ -78,6 +78,20 @@ void heat_euler(ParticleStore& s, double dt) {
   for (std::size_t i = 0; i < n; ++i) psi[i] += dt * rate[i];
 }
 
+std::size_t heat_euler_and_check(ParticleStore& s, double dt, const double* limit) {
+  const std::size_t n = s.size();
+  double* psi = s.psi.data();
+  const double* rate = s.heat_rate.data();
+  const std::int32_t* material = s.material.data();
+  std::size_t first = n;
+#pragma omp parallel for simd schedule(static) reduction(min : first) if(parallel : streams_in_parallel(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    psi[i] += dt * rate[i];
+    first = psi[i] >= limit[material[i]] && i < first ? i : first;
+  }
+  return first;
+}
+
 std::optional<NonFinite> first_non_finite(const ParticleStore& s) {
   const std::size_t n = s.size();
   // The probe first; the search below runs only after a hit (or where the

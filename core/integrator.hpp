@@ -35,6 +35,11 @@ bool kick_and_probe(ParticleStore& s, double dt, const BodyForces& body);
 double kick_drift(ParticleStore& s, double dt_kick, double dt_drift, const BodyForces& body);
 // psi += dt d psi / dt: forward Euler on eq. 6.6.
 void heat_euler(ParticleStore& s, double dt);
+// heat_euler, and in the same pass the `error` validity policy's check of the
+// new psi: the first particle i with psi_i >= limit[material_i], or s.size()
+// where there is none. For a step's last heat update, which would otherwise
+// leave psi to be read again by a pass of its own.
+std::size_t heat_euler_and_check(ParticleStore& s, double dt, const double* limit);
 
 struct NonFinite {
   std::size_t index;

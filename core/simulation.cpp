@@ -152,12 +152,19 @@ void Simulation::step() {
   if (integrator_.heat) {
     const int substeps = integrator_.heat_substeps;
     const double h = dt / substeps;
+    const bool check = checks_validity();
+    std::size_t invalid = store_.size();
     for (int s = 0; s < substeps; ++s) {
       if (s > 0) evaluate(heat_features_);
-      heat_euler(store_, h);
+      // psi is final after the last update, which checks it as it writes it.
+      if (check && s + 1 == substeps) {
+        invalid = heat_euler_and_check(store_, h, validity_limits_.data());
+      } else {
+        heat_euler(store_, h);
+      }
       ledger_.book(source_power_, h);
     }
-    check_validity(step_ + 1);
+    if (invalid < store_.size()) throw_invalid(step_ + 1, invalid);
   }
   ++step_;
   time_ += dt;
@@ -175,10 +182,17 @@ void Simulation::run(long steps) {
   for (long s = 0; s < steps; ++s) step();
 }
 
-void Simulation::check_validity(long step) const {
+bool Simulation::checks_validity() const {
   // Only a force on the particles depends on the depth e_ij.
-  const PairModel& model = kernel_.model();
-  if (model.material.validity != Validity::error || !features_.force || !features_.thermoelastic) return;
+  return kernel_.model().material.validity == Validity::error && features_.force && features_.thermoelastic;
+}
+
+void Simulation::throw_invalid(long step, std::size_t i) const {
+  throw ValidityError(step, store_.id[i], store_.psi[i], validity_limits_[store_.material[i]]);
+}
+
+void Simulation::check_validity(long step) const {
+  if (!checks_validity()) return;
   std::size_t first = store_.size();
   const double* psi = store_.psi.data();
   const std::int32_t* material = store_.material.data();
@@ -187,7 +201,7 @@ void Simulation::check_validity(long step) const {
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (psi[i] >= limit[material[i]] && i < first) first = i;
   }
-  if (first < store_.size()) throw ValidityError(step, store_.id[first], psi[first], validity_limits_[material[first]]);
+  if (first < store_.size()) throw_invalid(step, first);
 }
 
 void Simulation::check_drift(double largest_v2) const {

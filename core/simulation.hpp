@@ -146,6 +146,8 @@ class Simulation {
   void check_finite() const;
   void check_separations() const;  // no pair of the initial state closer than kMinStartSeparation r_o
   void check_validity(long step) const;  // the `error` policy's psi < h e_o
+  [[nodiscard]] bool checks_validity() const;  // whether that policy applies to this run
+  [[noreturn]] void throw_invalid(long step, std::size_t i) const;  // particle i broke it
   void check_drift(double largest_v2) const;  // a drift by dt |v| within kMaxDriftPerStep r_o
   void check_heat_step() const;               // dt / S below dt_heat_diverges
 

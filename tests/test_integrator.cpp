@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <iterator>
 #include <limits>
@@ -114,6 +115,39 @@ TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
     large.x[5] = large.y[5] = 1.5e308;
     EXPECT_TRUE(kick_and_probe(large, 0.01, body)) << "0 * (1.5e308 + 1.5e308) is NaN";
     EXPECT_FALSE(first_non_finite(large).has_value());
+  }
+}
+
+TEST(Integrator, HeatEulerAndCheckIsTheUpdateAndFindsTheFirstAtItsLimit) {
+  // The last heat update of a step checks the new psi against the `error`
+  // policy's limit of each particle's material. It must change psi exactly as
+  // heat_euler does and return the first index at or above its limit, on the
+  // calling thread (864 particles) and on the team (16,384).
+  const double limit[] = {1.0, 2.0};
+  for (const int cells : {6, 16}) {
+    testing::System s = kicked_system(cells);
+    const std::size_t n = s.store.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      s.store.material[i] = static_cast<std::int32_t>(i % 2);
+      s.store.psi[i] = 0.5 * s.store.psi[i] - 1.0;  // psi in [-1.5, -0.5]: well below both limits
+    }
+    ParticleStore plain = s.store, checked = s.store;
+    heat_euler(plain, 0.01);
+    EXPECT_EQ(heat_euler_and_check(checked, 0.01, limit), n) << n << " particles, none at a limit";
+    EXPECT_TRUE(same_bits(plain.psi, checked.psi)) << n;
+
+    const std::size_t late = n - 1, first = n / 3 + (n / 3) % 2;  // material 1 and material 0
+    ParticleStore t = s.store;
+    t.heat_rate[late] = 0.0, t.psi[late] = limit[late % 2];                 // at the limit: refused
+    t.heat_rate[first] = 100.0, t.psi[first] = limit[0] - 0.5;             // crosses in this update
+    t.psi[first - 1] = 1.5, t.heat_rate[first - 1] = 0.0;                  // material 1 below its own 2.0
+    t.psi[first - 3] = std::numeric_limits<double>::quiet_NaN();           // left to check_finite
+    ParticleStore u = t;
+    heat_euler(u, 0.01);
+    EXPECT_EQ(heat_euler_and_check(t, 0.01, limit), first) << n;
+    EXPECT_TRUE(same_bits(t.psi, u.psi)) << "every particle updated, " << n;
+    t.psi[first] = -1.0;
+    EXPECT_EQ(heat_euler_and_check(t, 0.0, limit), late) << n;
   }
 }
 

@@ -96,6 +96,40 @@ TEST(ValidityPolicy, ErrorStopsNamingParticleStepAndValue) {
   }
 }
 
+TEST(ValidityPolicy, ErrorNamesTheFirstParticleAtTheFirstStepPastTheLimit) {
+  // The step's last heat update checks psi as it writes it (heat_euler_and_check).
+  // The run must stop at the first step after which some psi >= h e_o = 12,
+  // naming the lowest-index such particle, with one heat update per step and
+  // with three.
+  for (const int substeps : {1, 3}) {
+    SCOPED_TRACE(std::to_string(substeps) + " heat substeps");
+    scene::Scene s = heated_block("error");
+    s.integrator.heat_substeps = substeps;
+    s.auto_heat_substeps = false;
+    Simulation sim = scene::build_simulation(s);
+    const auto first_at_limit = [&] {
+      const auto& psi = sim.store().psi;
+      return static_cast<std::size_t>(std::find_if(psi.begin(), psi.end(), [](double p) { return p >= 12.0; }) -
+                                      psi.begin());
+    };
+    long stopped = -1;
+    while (stopped < 0 && sim.step_count() < 4000) {
+      ASSERT_EQ(first_at_limit(), sim.store().size()) << "every psi below h e_o after step " << sim.step_count();
+      const long before = sim.step_count();
+      try {
+        sim.step();
+      } catch (const ValidityError& e) {
+        stopped = before;
+        EXPECT_EQ(e.step, before + 1);
+        const std::size_t i = first_at_limit();
+        ASSERT_LT(i, sim.store().size()) << "the store holds the psi that broke the limit";
+        EXPECT_EQ(e.id, sim.store().id[i]);
+      }
+    }
+    EXPECT_GT(stopped, 100) << "psi should have crossed h e_o within 4000 steps";
+  }
+}
+
 TEST(ValidityPolicy, ClampAndGasHeatThroughWithoutBlowingUp) {
   for (const char* policy : {"clamp", "gas"}) {
     SCOPED_TRACE(policy);
