@@ -1,7 +1,7 @@
 #pragma once
 // Whether a streaming pass over n particles runs on the OpenMP team: the
 // per-step passes of a few flops per particle (the kicks and drift, the heat
-// update, the checks, the packing of the kernel's records), which carry
+// update, the checks), which carry
 // `if(parallel : streams_in_parallel(n))` (a plain `if` on `parallel for
 // simd` would switch off the simd construct too; the loops without simd
 // carry a plain `if(streams_in_parallel(n))`).
@@ -13,7 +13,9 @@
 // took 0.59 times one at 30,000 (docs/performance.md). Below the threshold
 // the pass runs on the calling thread with the same result: these passes are
 // elementwise, or reduce by max, min, or, or a sum that only detects a NaN.
-// The kernels and the list build keep their own schedules.
+// The kernels and the list build keep their own schedules; the packing of
+// the kernel's records runs inside the kernel's own region
+// (parallel::pack_pair_records).
 
 #include <cstddef>
 

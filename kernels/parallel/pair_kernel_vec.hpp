@@ -44,13 +44,16 @@ inline constexpr int kVecLanes = 8;
 inline constexpr int kVecLanes = 4;
 #endif
 
-// Writes s.pair_records: x, y, z and psi of particle i at [4i, 4i + 4).
-inline void pack_pair_records(ParticleStore& s) {
+// Writes x, y, z and psi of particle i to rec[4i, 4i + 4). Called by every
+// thread of the kernel's team: each packs its schedule(static) share, the
+// rows OwnedBlocks gives it first, and the barrier at the loop's end lets the
+// rows read any record. Inside the kernel's region rather than a region of
+// its own, whose fork and join cost about as much as packing 32,000 particles
+// on two threads takes (docs/performance.md).
+inline void pack_pair_records(const ParticleStore& s, double* rec) {
   const std::size_t n = s.size();
-  s.pair_records.resize(4 * n);
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *psi = s.psi.data();
-  double* rec = s.pair_records.data();
-#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
+#pragma omp for simd schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rec[4 * i] = x[i];
     rec[4 * i + 1] = y[i];
@@ -70,8 +73,8 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   using Mask = simd::Mask<N>;
   constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
 
-  pack_pair_records(s);
   const std::size_t n = s.size();
+  s.pair_records.resize(4 * n);
   const double* rec = s.pair_records.data();
   const double* theta = s.theta.data();
   const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
@@ -99,187 +102,190 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   // Each thread runs its own rows first (OwnedBlocks, core/block_claims.hpp).
   OwnedBlocks claims(n, rows_per_block, omp_get_max_threads());
 #pragma omp parallel
-  for (std::size_t b; (b = claims.take(omp_get_thread_num())) < blocks;) {
-    double energy_b = 0.0;
-    const std::size_t end = std::min(n, (b + 1) * rows_per_block);
-    for (std::size_t i = b * rows_per_block; i < end; ++i) {
-      const Vec xi = rec[4 * i], yi = rec[4 * i + 1], zi = rec[4 * i + 2], psi_i = rec[4 * i + 3];
-      const Vec theta_i = F.heat ? theta[i] : 0.0;
-      const Vec vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
-      const Vec n_i = symmetric ? n_nb[i] : 0.0;
-      Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
+  {
+    pack_pair_records(s, s.pair_records.data());
+    for (std::size_t b; (b = claims.take(omp_get_thread_num())) < blocks;) {
+      double energy_b = 0.0;
+      const std::size_t end = std::min(n, (b + 1) * rows_per_block);
+      for (std::size_t i = b * rows_per_block; i < end; ++i) {
+        const Vec xi = rec[4 * i], yi = rec[4 * i + 1], zi = rec[4 * i + 2], psi_i = rec[4 * i + 3];
+        const Vec theta_i = F.heat ? theta[i] : 0.0;
+        const Vec vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
+        const Vec n_i = symmetric ? n_nb[i] : 0.0;
+        Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
 
-      // A block of N pairs (i, j[l]) in two stages, so that the rows can be
-      // software-pipelined: the head (the records' loads, the distances, the
-      // gathers) of the next block issues before the tail (the pair formulas
-      // and the sums) of this one. Without `wrap` the row's minimum-image
-      // shifts are all zero (NeighbourList::wraps).
-      struct Head {
-        Vec dx, dy, dz, r2, psi_j, theta_j, n_j, dv_dot_d;
-      };
-      auto head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
-        Head h{};  // the members F leaves unused stay zero, so copying a Head reads no indeterminate value
-        Vec xj, yj, zj;
-        simd::load_transposed(rec, j, xj, yj, zj, h.psi_j);
-        h.dx = xj - xi, h.dy = yj - yi, h.dz = zj - zi;
-        if constexpr (decltype(wrap)::value) {
-          h.dx -= Lx * simd::round_nearest(h.dx * iLx);
-          h.dy -= Ly * simd::round_nearest(h.dy * iLy);
-          h.dz -= Lz * simd::round_nearest(h.dz * iLz);
-        }
-        h.r2 = h.dx * h.dx + h.dy * h.dy + h.dz * h.dz;
-        if constexpr (F.heat) h.theta_j = simd::gather<N>(theta, j);
-        if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
-        if constexpr (F.force && F.damping) {
-          h.dv_dot_d = (simd::gather<N>(vx, j) - vxi) * h.dx + (simd::gather<N>(vy, j) - vyi) * h.dy +
-                       (simd::gather<N>(vz, j) - vzi) * h.dz;
-        }
-        return h;
-      };
-      // Lanes outside `live` add nothing.
-      auto tail = [&](const Head& h, Mask live) __attribute__((always_inline)) {
-        const Vec r2 = h.r2;
-        const Mask inside = (r2 < g.cutoff2) & live;
-        // Sums as select(inside, sum + term, sum): one masked add or FMA each
-        // (AVX-512), where select(inside, term, 0) added a blend or a multiply.
-        members = simd::select(inside, members + 1.0, members);
-        if constexpr (F.force) {
-          const Vec e = F.thermoelastic ? pair::depth(psi_i, h.psi_j, cv.two_h_e_o, cv.inv_2h) : cv.e_o;
-          const pair::PairTermsIn<Vec> t =
-              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, g, cv);
-          Vec f_over_r = t.force_over_r;
-          if constexpr (F.damping) f_over_r += pair::damping_over_r2<F.weight>(r2, h.dv_dot_d, g, cv);
-          fxi = simd::select(inside, fxi + f_over_r * h.dx, fxi);
-          fyi = simd::select(inside, fyi + f_over_r * h.dy, fyi);
-          fzi = simd::select(inside, fzi + f_over_r * h.dz, fzi);
-          if constexpr (F.energy) energy_i = simd::select(inside, energy_i + 0.5 * t.energy, energy_i);
-        }
-        if constexpr (F.heat) {
-          Vec g_ij = pair::heat_term(theta_i, h.theta_j, r2);
-          if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, h.n_j);
-          heat = simd::select(inside, heat + g_ij, heat);
-        }
-      };
-
-      // Two blocks of N pairs in mixed precision: the terms of 2N pairs in one
-      // float vector, taken back to double for the sums, the first block's before the second's.
-      auto tail_mixed = [&](const Head& ha, const Head& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
-        const Mask in_a = (ha.r2 < g.cutoff2) & live_a, in_b = (hb.r2 < g.cutoff2) & live_b;
-        members = simd::select(in_a, members + 1.0, members);
-        members = simd::select(in_b, members + 1.0, members);
-        const VecF r2 = simd::narrow(ha.r2, hb.r2);
-        if constexpr (F.force) {
-          const VecF e = F.thermoelastic ? simd::narrow(pair::depth(psi_i, ha.psi_j, cv.two_h_e_o, cv.inv_2h),
-                                                        pair::depth(psi_i, hb.psi_j, cv.two_h_e_o, cv.inv_2h))
-                                         : cf.e_o;
-          const pair::PairTermsIn<VecF> t =
-              pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, cf.geometry, cf);
-          VecF f_over_r = t.force_over_r;
-          if constexpr (F.damping) {
-            f_over_r += pair::damping_over_r2<F.weight>(r2, simd::narrow(ha.dv_dot_d, hb.dv_dot_d), cf.geometry, cf);
+        // A block of N pairs (i, j[l]) in two stages, so that the rows can be
+        // software-pipelined: the head (the records' loads, the distances, the
+        // gathers) of the next block issues before the tail (the pair formulas
+        // and the sums) of this one. Without `wrap` the row's minimum-image
+        // shifts are all zero (NeighbourList::wraps).
+        struct Head {
+          Vec dx, dy, dz, r2, psi_j, theta_j, n_j, dv_dot_d;
+        };
+        auto head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
+          Head h{};  // the members F leaves unused stay zero, so copying a Head reads no indeterminate value
+          Vec xj, yj, zj;
+          simd::load_transposed(rec, j, xj, yj, zj, h.psi_j);
+          h.dx = xj - xi, h.dy = yj - yi, h.dz = zj - zi;
+          if constexpr (decltype(wrap)::value) {
+            h.dx -= Lx * simd::round_nearest(h.dx * iLx);
+            h.dy -= Ly * simd::round_nearest(h.dy * iLy);
+            h.dz -= Lz * simd::round_nearest(h.dz * iLz);
           }
-          Vec fa, fb;
-          simd::widen(f_over_r, fa, fb);
-          fxi = simd::select(in_a, fxi + fa * ha.dx, fxi);
-          fyi = simd::select(in_a, fyi + fa * ha.dy, fyi);
-          fzi = simd::select(in_a, fzi + fa * ha.dz, fzi);
-          fxi = simd::select(in_b, fxi + fb * hb.dx, fxi);
-          fyi = simd::select(in_b, fyi + fb * hb.dy, fyi);
-          fzi = simd::select(in_b, fzi + fb * hb.dz, fzi);
-        }
-        if constexpr (F.heat) {
-          // The difference in double, as pair::heat_term takes it.
-          const VecF g_ij = simd::narrow(ha.theta_j - theta_i, hb.theta_j - theta_i) / r2;
-          Vec ga, gb;
-          simd::widen(g_ij, ga, gb);
-          if constexpr (symmetric) ga *= pair::symmetric_scale(n_i, ha.n_j), gb *= pair::symmetric_scale(n_i, hb.n_j);
-          heat = simd::select(in_a, heat + ga, heat);
-          heat = simd::select(in_b, heat + gb, heat);
-        }
-      };
-
-      // A step of the row: one block of N pairs in double, two in mixed
-      // precision, whose pair arithmetic shares one float vector.
-      constexpr std::uint32_t B = mixed_precision ? 2 : 1, M = B * N;
-      // Two named Heads, not an array of B: GCC 12 kept an array's Heads in
-      // memory and the rows ran 1.6-1.9 times slower (docs/performance.md).
-      struct HeadPair {
-        Head a, b;
-      };
-      using Step = std::conditional_t<B == 1, Head, HeadPair>;
-      auto step_head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
-        if constexpr (B == 1) {
-          return head(wrap, j);
-        } else {
-          return HeadPair{head(wrap, j), head(wrap, j + N)};
-        }
-      };
-      auto step_tail = [&](const Step& heads) __attribute__((always_inline)) {
-        const Mask all = simd::first_lanes<N>(N);
-        if constexpr (B == 1) {
-          tail(heads, all);
-        } else {
-          tail_mixed(heads.a, heads.b, all, all);
-        }
-      };
-
-      const std::uint32_t* row = list.row(i);
-      const std::uint32_t count = list.count(i);
-      auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
-        std::uint32_t k = 0;
-        if (count >= M) {
-          // The steps' sums are taken in row order, as without the pipeline.
-          Step now = step_head(wrap, row);
-          for (k = M; k + M <= count; k += M) {
-            const Step next = step_head(wrap, row + k);
-            step_tail(now);
-            now = next;
+          h.r2 = h.dx * h.dx + h.dy * h.dy + h.dz * h.dz;
+          if constexpr (F.heat) h.theta_j = simd::gather<N>(theta, j);
+          if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
+          if constexpr (F.force && F.damping) {
+            h.dv_dot_d = (simd::gather<N>(vx, j) - vxi) * h.dx + (simd::gather<N>(vy, j) - vyi) * h.dy +
+                         (simd::gather<N>(vz, j) - vzi) * h.dz;
           }
-          step_tail(now);
-        }
-        if (k < count) {
-          // The last step reads its blocks whole, up to N - 1 entries past
-          // the row's end (NeighbourList::kRowOverread): its lanes there hold
-          // other particles, whose terms the mask drops, whatever their
-          // values (j may be i itself: r^2 = 0). In mixed precision, with at
-          // most N pairs left, the second block is the first again, masked off.
-          static_assert(N - 1 <= NeighbourList::kRowOverread);
-          const std::uint32_t left = count - k;
-          const Head first = head(wrap, row + k);
+          return h;
+        };
+        // Lanes outside `live` add nothing.
+        auto tail = [&](const Head& h, Mask live) __attribute__((always_inline)) {
+          const Vec r2 = h.r2;
+          const Mask inside = (r2 < g.cutoff2) & live;
+          // Sums as select(inside, sum + term, sum): one masked add or FMA each
+          // (AVX-512), where select(inside, term, 0) added a blend or a multiply.
+          members = simd::select(inside, members + 1.0, members);
+          if constexpr (F.force) {
+            const Vec e = F.thermoelastic ? pair::depth(psi_i, h.psi_j, cv.two_h_e_o, cv.inv_2h) : cv.e_o;
+            const pair::PairTermsIn<Vec> t =
+                pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, g, cv);
+            Vec f_over_r = t.force_over_r;
+            if constexpr (F.damping) f_over_r += pair::damping_over_r2<F.weight>(r2, h.dv_dot_d, g, cv);
+            fxi = simd::select(inside, fxi + f_over_r * h.dx, fxi);
+            fyi = simd::select(inside, fyi + f_over_r * h.dy, fyi);
+            fzi = simd::select(inside, fzi + f_over_r * h.dz, fzi);
+            if constexpr (F.energy) energy_i = simd::select(inside, energy_i + 0.5 * t.energy, energy_i);
+          }
+          if constexpr (F.heat) {
+            Vec g_ij = pair::heat_term(theta_i, h.theta_j, r2);
+            if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, h.n_j);
+            heat = simd::select(inside, heat + g_ij, heat);
+          }
+        };
+
+        // Two blocks of N pairs in mixed precision: the terms of 2N pairs in one
+        // float vector, taken back to double for the sums, the first block's before the second's.
+        auto tail_mixed = [&](const Head& ha, const Head& hb, Mask live_a, Mask live_b) __attribute__((always_inline)) {
+          const Mask in_a = (ha.r2 < g.cutoff2) & live_a, in_b = (hb.r2 < g.cutoff2) & live_b;
+          members = simd::select(in_a, members + 1.0, members);
+          members = simd::select(in_b, members + 1.0, members);
+          const VecF r2 = simd::narrow(ha.r2, hb.r2);
+          if constexpr (F.force) {
+            const VecF e = F.thermoelastic ? simd::narrow(pair::depth(psi_i, ha.psi_j, cv.two_h_e_o, cv.inv_2h),
+                                                          pair::depth(psi_i, hb.psi_j, cv.two_h_e_o, cv.inv_2h))
+                                           : cf.e_o;
+            const pair::PairTermsIn<VecF> t =
+                pair::thermoelastic_terms<F.exponents, F.weight, F.validity>(r2, e, cf.geometry, cf);
+            VecF f_over_r = t.force_over_r;
+            if constexpr (F.damping) {
+              f_over_r += pair::damping_over_r2<F.weight>(r2, simd::narrow(ha.dv_dot_d, hb.dv_dot_d), cf.geometry, cf);
+            }
+            Vec fa, fb;
+            simd::widen(f_over_r, fa, fb);
+            fxi = simd::select(in_a, fxi + fa * ha.dx, fxi);
+            fyi = simd::select(in_a, fyi + fa * ha.dy, fyi);
+            fzi = simd::select(in_a, fzi + fa * ha.dz, fzi);
+            fxi = simd::select(in_b, fxi + fb * hb.dx, fxi);
+            fyi = simd::select(in_b, fyi + fb * hb.dy, fyi);
+            fzi = simd::select(in_b, fzi + fb * hb.dz, fzi);
+          }
+          if constexpr (F.heat) {
+            // The difference in double, as pair::heat_term takes it.
+            const VecF g_ij = simd::narrow(ha.theta_j - theta_i, hb.theta_j - theta_i) / r2;
+            Vec ga, gb;
+            simd::widen(g_ij, ga, gb);
+            if constexpr (symmetric) ga *= pair::symmetric_scale(n_i, ha.n_j), gb *= pair::symmetric_scale(n_i, hb.n_j);
+            heat = simd::select(in_a, heat + ga, heat);
+            heat = simd::select(in_b, heat + gb, heat);
+          }
+        };
+
+        // A step of the row: one block of N pairs in double, two in mixed
+        // precision, whose pair arithmetic shares one float vector.
+        constexpr std::uint32_t B = mixed_precision ? 2 : 1, M = B * N;
+        // Two named Heads, not an array of B: GCC 12 kept an array's Heads in
+        // memory and the rows ran 1.6-1.9 times slower (docs/performance.md).
+        struct HeadPair {
+          Head a, b;
+        };
+        using Step = std::conditional_t<B == 1, Head, HeadPair>;
+        auto step_head = [&](auto wrap, const std::uint32_t* j) __attribute__((always_inline)) {
           if constexpr (B == 1) {
-            tail(first, simd::first_lanes<N>(left));
-          } else if (left <= N) {
-            tail_mixed(first, first, simd::first_lanes<N>(left), simd::first_lanes<N>(0));
+            return head(wrap, j);
           } else {
-            tail_mixed(first, head(wrap, row + k + N), simd::first_lanes<N>(N), simd::first_lanes<N>(left - N));
+            return HeadPair{head(wrap, j), head(wrap, j + N)};
+          }
+        };
+        auto step_tail = [&](const Step& heads) __attribute__((always_inline)) {
+          const Mask all = simd::first_lanes<N>(N);
+          if constexpr (B == 1) {
+            tail(heads, all);
+          } else {
+            tail_mixed(heads.a, heads.b, all, all);
+          }
+        };
+
+        const std::uint32_t* row = list.row(i);
+        const std::uint32_t count = list.count(i);
+        auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
+          std::uint32_t k = 0;
+          if (count >= M) {
+            // The steps' sums are taken in row order, as without the pipeline.
+            Step now = step_head(wrap, row);
+            for (k = M; k + M <= count; k += M) {
+              const Step next = step_head(wrap, row + k);
+              step_tail(now);
+              now = next;
+            }
+            step_tail(now);
+          }
+          if (k < count) {
+            // The last step reads its blocks whole, up to N - 1 entries past
+            // the row's end (NeighbourList::kRowOverread): its lanes there hold
+            // other particles, whose terms the mask drops, whatever their
+            // values (j may be i itself: r^2 = 0). In mixed precision, with at
+            // most N pairs left, the second block is the first again, masked off.
+            static_assert(N - 1 <= NeighbourList::kRowOverread);
+            const std::uint32_t left = count - k;
+            const Head first = head(wrap, row + k);
+            if constexpr (B == 1) {
+              tail(first, simd::first_lanes<N>(left));
+            } else if (left <= N) {
+              tail_mixed(first, first, simd::first_lanes<N>(left), simd::first_lanes<N>(0));
+            } else {
+              tail_mixed(first, head(wrap, row + k + N), simd::first_lanes<N>(N), simd::first_lanes<N>(left - N));
+            }
+          }
+        };
+        // Once per row, outside the pair loop: most rows are away from the faces.
+        if (list.wraps(i)) {
+          blocks_of_row(std::true_type{});
+        } else {
+          blocks_of_row(std::false_type{});
+        }
+
+        const double members_i = simd::horizontal_sum(members);
+        if constexpr (F.force) {
+          fx[i] = simd::horizontal_sum(fxi);
+          fy[i] = simd::horizontal_sum(fyi);
+          fz[i] = simd::horizontal_sum(fzi);
+        }
+        if constexpr (F.heat) {
+          const double h = simd::horizontal_sum(heat);
+          if constexpr (symmetric) {
+            heat_rate[i] = c.heat_factor * h;
+          } else {
+            heat_rate[i] = members_i > 0.0 ? c.heat_factor * h / members_i : 0.0;
           }
         }
-      };
-      // Once per row, outside the pair loop: most rows are away from the faces.
-      if (list.wraps(i)) {
-        blocks_of_row(std::true_type{});
-      } else {
-        blocks_of_row(std::false_type{});
+        if constexpr (!symmetric) n_nb[i] = members_i;
+        energy_b += simd::horizontal_sum(energy_i);
       }
-
-      const double members_i = simd::horizontal_sum(members);
-      if constexpr (F.force) {
-        fx[i] = simd::horizontal_sum(fxi);
-        fy[i] = simd::horizontal_sum(fyi);
-        fz[i] = simd::horizontal_sum(fzi);
-      }
-      if constexpr (F.heat) {
-        const double h = simd::horizontal_sum(heat);
-        if constexpr (symmetric) {
-          heat_rate[i] = c.heat_factor * h;
-        } else {
-          heat_rate[i] = members_i > 0.0 ? c.heat_factor * h / members_i : 0.0;
-        }
-      }
-      if constexpr (!symmetric) n_nb[i] = members_i;
-      energy_b += simd::horizontal_sum(energy_i);
+      if constexpr (F.energy) block_energy[b] = energy_b;
     }
-    if constexpr (F.energy) block_energy[b] = energy_b;
   }
 
   KernelResult result;
