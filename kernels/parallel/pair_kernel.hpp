@@ -43,14 +43,17 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
 
 // Rows per block, the unit the kernels' threads take (OwnedBlocks) and of
 // their energy sum: a function of n alone, so that the summation tree does not
-// depend on the thread count. 1024 rows, or fewer where n holds fewer than 16
-// blocks of 1024, to keep 9 to 16 blocks (at least 64 rows each), so that a
-// small scene still has blocks enough to balance:
-// three blocks ran a 2,916-particle kernel on 2 threads at 1.45 times 1 thread
-// (docs/performance.md). Smaller blocks everywhere made the 32,000-particle
-// step 4 % slower.
+// depend on the thread count. 256 rows, or fewer where n holds fewer than 16
+// blocks of 256, to keep 9 to 16 blocks (at least 64 rows each), so that a
+// small scene still has blocks enough to balance: three blocks ran a
+// 2,916-particle kernel on 2 threads at 1.45 times 1 thread. 256 rather than
+// 1024 since the threads own their rows: the last stolen block, on which the
+// other thread may wait, is a quarter as long (alone, the 32,000-particle
+// kernel on two threads 1.0 % faster in 4 of 4 A/B pairs; under the earlier
+// dynamic schedule, which moved every block between the cores, 256 had made
+// that step 4 % slower; docs/performance.md).
 inline std::size_t energy_block(std::size_t n) {
-  return std::clamp<std::size_t>(std::bit_ceil((n + 15) / 16), 64, 1024);
+  return std::clamp<std::size_t>(std::bit_ceil((n + 15) / 16), 64, 256);
 }
 
 // SIMD lanes of the pair loop (omp simd simdlen). Left to itself GCC 12 takes
