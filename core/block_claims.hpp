@@ -47,8 +47,9 @@ class BlockClaims {
 // splits them; LLVM's libomp gives each ceil(rows / threads) and the last the
 // rest, at most threads - 1 rows away, which the rounding to whole blocks
 // mostly absorbs), takes them from the front, and then takes the other
-// threads' from the back. Below kStreamingParallelMin rows the passes run on
-// one thread (core/streaming_pass.hpp), and there is no such locality to keep.
+// threads' from the back. Below kStreamingParallelMin rows the other passes
+// run on one thread (core/streaming_pass.hpp), and only the kernel's own
+// packing of its records (parallel::pack_pair_records) keeps this locality.
 //
 // Why: on the benchmark VM a pass over lines the other core wrote last took
 // about six times as long as over its own (docs/performance.md, "The

@@ -40,7 +40,7 @@ Simulation::Simulation(ParticleStore store, Box box, PairModel model, Integrator
                        NeighbourSettings neighbours, Path path, Environment environment)
     : Simulation(Resuming{}, std::move(store), box, std::move(model), integrator, neighbours, path,
                  std::move(environment)) {
-  check_validity(0);
+  check_initial_validity();
   list_.build(store_, box_);
   check_separations();
   evaluate(features_);
@@ -191,7 +191,7 @@ void Simulation::throw_invalid(long step, std::size_t i) const {
   throw ValidityError(step, store_.id[i], store_.psi[i], validity_limits_[store_.material[i]]);
 }
 
-void Simulation::check_validity(long step) const {
+void Simulation::check_initial_validity() const {
   if (!checks_validity()) return;
   std::size_t first = store_.size();
   const double* psi = store_.psi.data();
@@ -201,7 +201,7 @@ void Simulation::check_validity(long step) const {
   for (std::size_t i = 0; i < store_.size(); ++i) {
     if (psi[i] >= limit[material[i]] && i < first) first = i;
   }
-  if (first < store_.size()) throw_invalid(step, first);
+  if (first < store_.size()) throw_invalid(0, first);
 }
 
 void Simulation::check_drift(double largest_v2) const {

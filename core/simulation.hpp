@@ -145,7 +145,7 @@ class Simulation {
   void evaluate(KernelFeatures features);  // runs the path's kernel at the current state
   void check_finite() const;
   void check_separations() const;  // no pair of the initial state closer than kMinStartSeparation r_o
-  void check_validity(long step) const;  // the `error` policy's psi < h e_o
+  void check_initial_validity() const;  // the `error` policy's psi < h e_o, at step 0
   [[nodiscard]] bool checks_validity() const;  // whether that policy applies to this run
   [[noreturn]] void throw_invalid(long step, std::size_t i) const;  // particle i broke it
   void check_drift(double largest_v2) const;  // a drift by dt |v| within kMaxDriftPerStep r_o

@@ -10,7 +10,7 @@ molten_add_test(test_parallel_vs_reference SOURCES test_parallel_vs_reference.cp
 molten_add_test(test_thread_independence SOURCES test_thread_independence.cpp)
 molten_add_test(test_energy SOURCES test_energy.cpp)
 molten_add_test(test_heat SOURCES test_heat.cpp THREADS 1 2)
-molten_add_test(test_integrator SOURCES test_integrator.cpp)
+molten_add_test(test_integrator SOURCES test_integrator.cpp THREADS 1 2)
 molten_add_test(test_render SOURCES test_render.cpp)
 molten_add_test(test_io SOURCES test_io.cpp)
 molten_add_test(test_scenes SOURCES test_scenes.cpp)

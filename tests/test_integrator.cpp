@@ -129,7 +129,7 @@ TEST(Integrator, HeatEulerAndCheckIsTheUpdateAndFindsTheFirstAtItsLimit) {
     const std::size_t n = s.store.size();
     for (std::size_t i = 0; i < n; ++i) {
       s.store.material[i] = static_cast<std::int32_t>(i % 2);
-      s.store.psi[i] = 0.5 * s.store.psi[i] - 1.0;  // psi in [-1.5, -0.5]: well below both limits
+      s.store.psi[i] = 0.5 * s.store.psi[i] - 1.0;  // psi in [-1, 0]: well below both limits
     }
     ParticleStore plain = s.store, checked = s.store;
     heat_euler(plain, 0.01);

@@ -126,16 +126,21 @@ TEST(ThreadIndependence, OwnedBlocksFollowTheStaticSchedule) {
     for (const std::size_t rows : {std::size_t{32000}, std::size_t{256000}, std::size_t{1000003}}) {
       const std::size_t rows_per_block = 1024;
       SCOPED_TRACE(::testing::Message() << threads << " threads, " << rows << " rows");
-      std::vector<int> owner(rows, -1);
+      std::vector<int> owner(rows, -1), owner_simd(rows, -1);
       int team = 0;
 #pragma omp parallel num_threads(threads)
       {
 #pragma omp single
         team = omp_get_num_threads();
+        const int me = omp_get_thread_num();
 #pragma omp for schedule(static)
-        for (std::size_t i = 0; i < rows; ++i) owner[i] = omp_get_thread_num();
+        for (std::size_t i = 0; i < rows; ++i) owner[i] = me;
+        // The kernel's pack of its records is a `for simd`: the same split.
+#pragma omp for simd schedule(static)
+        for (std::size_t i = 0; i < rows; ++i) owner_simd[i] = me;
       }
       if (team != threads) GTEST_SKIP() << "the runtime gave " << team << " of " << threads << " threads";
+      EXPECT_TRUE(owner == owner_simd) << "for simd schedule(static) splits the rows differently";
       std::vector<std::size_t> share_begin(static_cast<std::size_t>(threads) + 1, rows);
       for (std::size_t i = rows; i-- > 0;) share_begin[static_cast<std::size_t>(owner[i])] = i;
 

@@ -23,7 +23,6 @@
 #include <vector>
 
 #include "core/block_claims.hpp"
-#include "core/streaming_pass.hpp"
 #include "kernels/parallel/pair_kernel.hpp"
 #include "kernels/simd/vec.hpp"
 
