@@ -222,15 +222,18 @@ inline Vec<N> gather(const double* col, const std::uint32_t* j) {
 }
 
 // N 32-byte records {a, b, c, d} at indices j[0..N), transposed into the
-// vectors of their a, b, c and d fields.
+// vectors of their a, b, c and d fields. Always inlined: GCC 12 left the
+// 8-record form out of line in the force-only rows, whose kernel then ran
+// 4-8 % slower, depending on what else shared the kernel's parallel region
+// (docs/performance.md, "Fewer regions and passes in the step").
 template <int N>
 inline void load_transposed(const double* records, const std::uint32_t* j, Vec<N>& a, Vec<N>& b, Vec<N>& c,
                             Vec<N>& d);
 
 // Four records: 4 loads and 8 shuffles.
 template <>
-inline void load_transposed<4>(const double* records, const std::uint32_t* j, Vec<4>& a, Vec<4>& b, Vec<4>& c,
-                               Vec<4>& d) {
+__attribute__((always_inline)) inline void load_transposed<4>(const double* records, const std::uint32_t* j,
+                                                              Vec<4>& a, Vec<4>& b, Vec<4>& c, Vec<4>& d) {
   using R = Raw<4>::type;
   R r[4];
   for (int l = 0; l < 4; ++l) __builtin_memcpy(&r[l], records + 4 * static_cast<std::size_t>(j[l]), sizeof(R));
@@ -249,8 +252,8 @@ inline void load_transposed<4>(const double* records, const std::uint32_t* j, Ve
 // gathered by whole 128-bit lanes: 8 loads, 4 joins and 8 shuffles, none of
 // them a two-register permute (vpermt2pd), which ran 1-7 % slower (docs/performance.md).
 template <>
-inline void load_transposed<8>(const double* records, const std::uint32_t* j, Vec<8>& a, Vec<8>& b, Vec<8>& c,
-                               Vec<8>& d) {
+__attribute__((always_inline)) inline void load_transposed<8>(const double* records, const std::uint32_t* j,
+                                                              Vec<8>& a, Vec<8>& b, Vec<8>& c, Vec<8>& d) {
   using R4 = Raw<4>::type;
   using R = Raw<8>::type;
   R4 r[8];
