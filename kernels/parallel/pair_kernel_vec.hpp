@@ -47,9 +47,10 @@ inline constexpr int kVecLanes = 4;
 // thread of the kernel's team: each packs its schedule(static) share, the
 // rows OwnedBlocks gives it first, and the barrier at the loop's end lets the
 // rows read any record. Inside the kernel's region rather than a region of
-// its own: one fork and join fewer per evaluation (docs/performance.md,
-// "Fewer regions and passes in the step").
-inline void pack_pair_records(const ParticleStore& s, double* rec) {
+// its own: one fork and join fewer per evaluation. Out of line: inlined into
+// the region, it changed GCC 12's code for the rows, and the force + heat
+// rows ran 1 % slower (docs/performance.md, "Fewer regions and passes in the step").
+__attribute__((noinline)) inline void pack_pair_records(const ParticleStore& s, double* rec) {
   const std::size_t n = s.size();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *psi = s.psi.data();
 #pragma omp for simd schedule(static)
