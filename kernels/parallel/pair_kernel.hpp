@@ -49,7 +49,7 @@ void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourL
 // 2,916-particle kernel on 2 threads at 1.45 times 1 thread. 256 rather than
 // 1024 since the threads own their rows: the last stolen block, on which the
 // other thread may wait, is a quarter as long (alone, the 32,000-particle
-// kernel on two threads 1.0 % faster in 4 of 4 A/B pairs; under the earlier
+// kernel on two threads 1.0 % faster, 4 of 4 A/B pairs; under the earlier
 // dynamic schedule, which moved every block between the cores, 256 had made
 // that step 4 % slower; docs/performance.md).
 inline std::size_t energy_block(std::size_t n) {

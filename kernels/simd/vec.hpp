@@ -224,7 +224,7 @@ inline Vec<N> gather(const double* col, const std::uint32_t* j) {
 // N 32-byte records {a, b, c, d} at indices j[0..N), transposed into the
 // vectors of their a, b, c and d fields. Always inlined: GCC 12 left the
 // 8-record form out of line in the force-only rows, whose kernel then ran
-// 4-8 % slower, depending on what else shared the kernel's parallel region
+// 5-12 % slower, depending on what else shared the kernel's parallel region
 // (docs/performance.md, "Fewer regions and passes in the step").
 template <int N>
 inline void load_transposed(const double* records, const std::uint32_t* j, Vec<N>& a, Vec<N>& b, Vec<N>& c,
