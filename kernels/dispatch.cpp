@@ -1,5 +1,6 @@
 #include "kernels/dispatch.hpp"
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -39,9 +40,10 @@ ParallelPairKernel::ParallelPairKernel(const PairModel& model)
 
 KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
                                             ParticleStore& store) const {
+  // The capacity is the store's to say (update_temperatures), not the caller's.
+  features.capacity = Capacity::per_particle;
   features = canonical(features);
-  const parallel::KernelFn kernel = parallel::find_kernel(features);
-  if (kernel == nullptr) {
+  if (parallel::find_kernel(features) == nullptr) {
     throw std::logic_error(features.force || features.heat
                                ? "dispatch: no kernel is compiled for this feature set (the extended physics needs "
                                  "the cubic weight and the seed or dimension heat scaling)"
@@ -51,27 +53,44 @@ KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& 
   if (features.heat && features.conduction == Conduction::per_particle && !store.has_conductivity()) {
     throw std::logic_error("dispatch: per-particle conduction needs the store's conductivity column");
   }
-  if (features.heat) {
-    update_temperatures(model_, store);
-    if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
+  if (!features.heat) return parallel::find_kernel(features)(constants_, mixing_, box, list, store);
+  const std::optional<double> capacity = update_temperatures(model_, store);
+  if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
+  KernelFeatures uniform = features;
+  uniform.capacity = Capacity::uniform;
+  if (!capacity || canonical(uniform) != uniform) {
+    return parallel::find_kernel(features)(constants_, mixing_, box, list, store);
   }
-  return kernel(constants_, mixing_, box, list, store);
+  pair::Constants c = constants_;
+  c.heat_factor /= *capacity;
+  return parallel::find_kernel(uniform)(c, mixing_, box, list, store);
 }
 
-void update_temperatures(const PairModel& model, ParticleStore& store) {
+std::optional<double> update_temperatures(const PairModel& model, ParticleStore& store) {
   const std::size_t n = store.size();
+  if (n == 0) return std::nullopt;
   const double* psi = store.psi.data();
   const double* mass = store.mass.data();
   double* theta = store.theta.data();
+  // The capacities are compared as they are written: no pass of their own.
+  int differs = 0;
   if (store.has_specific_heat()) {
     const double* sigma = store.specific_heat.data();
-#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
-    for (std::size_t i = 0; i < n; ++i) theta[i] = pair::temperature(psi[i], sigma[i], mass[i]);
-  } else {
-    const double sigma = model.material.specific_heat;
-#pragma omp parallel for simd schedule(static) if(parallel : streams_in_parallel(n))
-    for (std::size_t i = 0; i < n; ++i) theta[i] = pair::temperature(psi[i], sigma, mass[i]);
+    const double c0 = sigma[0] * mass[0];
+#pragma omp parallel for simd schedule(static) reduction(| : differs) if(parallel : streams_in_parallel(n))
+    for (std::size_t i = 0; i < n; ++i) {
+      theta[i] = pair::temperature(psi[i], sigma[i], mass[i]);
+      differs |= static_cast<int>(sigma[i] * mass[i] != c0);
+    }
+    return differs != 0 ? std::nullopt : std::optional<double>(c0);
   }
+  const double sigma = model.material.specific_heat, m0 = mass[0];
+#pragma omp parallel for simd schedule(static) reduction(| : differs) if(parallel : streams_in_parallel(n))
+  for (std::size_t i = 0; i < n; ++i) {
+    theta[i] = pair::temperature(psi[i], sigma, mass[i]);
+    differs |= static_cast<int>(mass[i] != m0);
+  }
+  return differs != 0 ? std::nullopt : std::optional<double>(sigma * m0);
 }
 
 }  // namespace molten

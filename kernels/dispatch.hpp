@@ -3,6 +3,8 @@
 // from the model and the state once per run, the kernel pointer once per call,
 // never inside a pair loop.
 
+#include <optional>
+
 #include "core/box.hpp"
 #include "core/neighbour_list.hpp"
 #include "core/particle_store.hpp"
@@ -29,7 +31,8 @@ KernelFeatures select_features(const PairModel& model, KernelRequest request, bo
                                bool per_particle_conductivity = false);
 
 // Runs the parallel path for a model: fills the theta column before a heat
-// kernel, runs the n_i pass the symmetric norm needs, then the kernel.
+// kernel, runs the n_i pass the symmetric norm needs, then the kernel, the
+// Capacity::uniform one where the temperatures pass found one capacity.
 class ParallelPairKernel {
  public:
   explicit ParallelPairKernel(const PairModel& model);
@@ -48,6 +51,8 @@ class ParallelPairKernel {
 };
 
 // theta_i = psi_i / (sigma_i m_i), eq. 6.5, into the theta column (parallel).
-void update_temperatures(const PairModel& model, ParticleStore& store);
+// Returns the heat capacity sigma m when every particle has the same one
+// (bitwise), nullopt when they differ or the store is empty.
+std::optional<double> update_temperatures(const PairModel& model, ParticleStore& store);
 
 }  // namespace molten

@@ -20,6 +20,13 @@ enum class Conduction { uniform, per_particle, tensor };
 // membership and every sum in double, the pair's potential, weight and heat
 // term in float (docs/tradeoff.md measures what it costs in accuracy).
 enum class Precision { fp64, mixed };
+// The heat capacity sigma_i m_i of eq. 6.5: per particle, or one C shared by
+// every particle. Then theta_j - theta_i = (psi_j - psi_i) / C: the heat sum
+// runs on the psi the force's records already bring, 1/C is folded into the
+// row's factor, and no theta is gathered. ParallelPairKernel picks it from the
+// store at every call (update_temperatures), whatever the caller asked;
+// compiled for the plain physics without damping (canonical()).
+enum class Capacity { per_particle, uniform };
 
 struct KernelFeatures {
   bool force = true;          // forces on particles
@@ -39,6 +46,7 @@ struct KernelFeatures {
   // Mixed-precision kernels exist for the plain physics without the energy tally
   // (energies are always summed by the double kernel): see instantiable().
   Precision precision = Precision::fp64;
+  Capacity capacity = Capacity::per_particle;
 
   [[nodiscard]] constexpr bool extended() const {
     return pairing != Pairing::uniform || conduction != Conduction::uniform || heat_weight != HeatWeight::full;
@@ -79,6 +87,10 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
   if (f.heat && f.force) f.thermoelastic = true;
   if (!f.thermoelastic) f.validity = Validity::error;
   if (f.energy) f.precision = Precision::fp64;
+  // The damped rows gather three velocities per pair as well, so theta's
+  // gather is a smaller share of them: they keep one kernel, which halves
+  // what the uniform capacity adds to the build.
+  if (!f.heat || f.extended() || f.damping) f.capacity = Capacity::per_particle;
   return f;
 }
 

@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include "core/simulation.hpp"
+#include "kernels/dispatch.hpp"
 #include "systems.hpp"
 
 namespace molten {
@@ -144,6 +146,52 @@ TEST(Heat, StabilityEstimateAndSubsteps) {
   const double dt = 3.0 * est.dt_heat;
   EXPECT_LT(run_noise(dt, est.heat_substeps_for(dt), 200), 0.1);  // substepped: stable again
   EXPECT_EQ(est.heat_substeps_for(dt), 4);
+}
+
+TEST(Heat, TheTemperaturesPassFindsOneCapacityOnlyWhereEveryParticleHasIt) {
+  // 16,384 particles: the pass runs on the team (streams_in_parallel), so the
+  // threads' partial answers are reduced. The kernel takes the records' psi
+  // for theta only with the capacity this returns (features.hpp, Capacity).
+  const testing::System s = testing::fcc_system(16, true, 2.0);
+  PairModel model;
+  model.material.specific_heat = 3.0;
+  const auto theta_is_eq_6_5 = [&model](const ParticleStore& store) {
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      const double sigma = store.has_specific_heat() ? store.specific_heat[i] : model.material.specific_heat;
+      if (store.theta[i] != store.psi[i] / (sigma * store.mass[i])) return false;
+    }
+    return true;
+  };
+  ParticleStore store = s.store;
+  for (double& m : store.mass) m = 1.5;
+  EXPECT_EQ(update_temperatures(model, store), 4.5);
+  EXPECT_TRUE(theta_is_eq_6_5(store));
+
+  // One particle heavier by one ulp, first, inside, or last, is enough.
+  for (const std::size_t k : {std::size_t{0}, store.size() / 2 + 3, store.size() - 1}) {
+    SCOPED_TRACE(k);
+    ParticleStore one = store;
+    one.mass[k] = std::nextafter(1.5, 2.0);
+    EXPECT_EQ(update_temperatures(model, one), std::nullopt);
+    EXPECT_TRUE(theta_is_eq_6_5(one));
+  }
+
+  // A specific-heat column: the product sigma_i m_i decides.
+  ParticleStore column(OptionalColumns{true, false});
+  column.resize(store.size());
+  for (std::size_t i = 0; i < column.size(); ++i) {
+    column.psi[i] = store.psi[i];
+    column.specific_heat[i] = i % 2 == 0 ? 2.0 : 4.0;
+    column.mass[i] = i % 2 == 0 ? 2.0 : 1.0;
+  }
+  EXPECT_EQ(update_temperatures(model, column), 4.0);
+  EXPECT_TRUE(theta_is_eq_6_5(column));
+  column.specific_heat[store.size() - 1] = 5.0;
+  EXPECT_EQ(update_temperatures(model, column), std::nullopt);
+  EXPECT_TRUE(theta_is_eq_6_5(column));
+
+  ParticleStore empty;
+  EXPECT_EQ(update_temperatures(model, empty), std::nullopt);
 }
 
 TEST(Heat, RunWithoutHeatHasNoHeatKernel) {

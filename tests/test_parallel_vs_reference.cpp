@@ -168,6 +168,37 @@ TEST(ParallelVsReference, PerParticleSpecificHeat) {
   compare_one_evaluation(s, variants()[0]);
 }
 
+// Every particle's heat capacity sigma_i m_i the same runs the kernels that
+// take the records' psi for theta; the tests above all do. Different ones run
+// the kernels that gather theta (features.hpp, Capacity).
+TEST(ParallelVsReference, PerParticleMasses) {
+  System s = testing::fcc_system(9, true, 1.5, 0.08);
+  for (std::size_t i = 0; i < s.store.size(); ++i) s.store.mass[i] = 1.0 + 0.25 * static_cast<double>(i % 4);
+  for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, OneParticleOfAnotherMass) {
+  // Its neighbours' heat rates hold its theta = psi / (sigma 1.5): a kernel
+  // that took the others' capacity for it would be off by a third of its term.
+  System s = testing::fcc_system(9, true, 1.5, 0.08);
+  s.store.mass[s.store.size() / 2] = 1.5;
+  for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, OneSpecificHeatInTheColumn) {
+  // A column whose values are all the same is one capacity.
+  System s = testing::fcc_system(6, true, 1.5, 0.08);
+  ParticleStore store(OptionalColumns{true, false});
+  store.resize(s.store.size());
+  for (std::size_t i = 0; i < store.size(); ++i) {
+    store.x[i] = s.store.x[i], store.y[i] = s.store.y[i], store.z[i] = s.store.z[i];
+    store.psi[i] = s.store.psi[i];
+    store.specific_heat[i] = 0.5;
+  }
+  s.store = store;
+  compare_one_evaluation(s, variants()[0]);
+}
+
 // Positions (minimum image), velocities and psi of two runs, matched by id.
 void compare_trajectories(Simulation& par, Simulation& ref, double tolerance) {
   const ParticleStore& p = par.store();

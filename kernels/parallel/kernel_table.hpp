@@ -2,7 +2,8 @@
 // The parallel kernels by feature set. The table is split by the force, heat,
 // damping and validity fields across translation units so their instantiations
 // compile in parallel; within a slice, the extended fields pick one of twelve tables,
-// and mixed precision a thirteenth.
+// and mixed precision a thirteenth; in the heat slices without damping, a
+// uniform heat capacity picks two more (double and mixed precision).
 
 #include "kernels/parallel/pair_kernel.hpp"
 

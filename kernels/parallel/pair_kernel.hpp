@@ -13,7 +13,8 @@
 //     for the extended physics under omp simd;
 //   - features fixed at compile time: no heat, energy or psi loads unless used;
 //   - the m = 2, n = 4 shape needs only r^2;
-//   - temperatures precomputed in the theta column (one gather instead of three);
+//   - temperatures precomputed in the theta column (one gather instead of
+//     three), or, with one heat capacity for all, none (Capacity::uniform);
 //   - energy summed per fixed block of particles, then blocks in order, so the
 //     total is the same for any thread count.
 
@@ -32,7 +33,8 @@ namespace molten::parallel {
 
 // Writes fx, fy, fz (if F.force), heat_rate (if F.heat) and n_neighbours (unless
 // F.norm is symmetric, which reads n_neighbours from count_neighbours()).
-// Reads x, y, z, psi (if thermoelastic or mixed), theta (if heat), v (if
+// Reads x, y, z, psi (if thermoelastic, mixed or a uniform capacity), theta
+// (if heat, unless the capacity is uniform: features.hpp), v (if
 // damping), material (if mixed, indexing `mixing`) and conductivity (if per-particle k).
 template <KernelFeatures F>
 KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,

@@ -201,16 +201,27 @@ KernelFn by_conduction(KernelFeatures f) {
   return nullptr;
 }
 
-constexpr KernelFeatures mixed_precision_fields() {
+constexpr KernelFeatures precision_fields(Precision p, Capacity capacity = Capacity::per_particle) {
   KernelFeatures x;
-  x.precision = Precision::mixed;
+  x.precision = p;
+  x.capacity = capacity;
   return x;
 }
 
 template <bool Force, bool Heat, bool Damping, Validity V>
 KernelFn find_in_slice(KernelFeatures f) {
+  // Tables of a uniform capacity exist only in the slices canonical() keeps it in.
+  if (f.capacity == Capacity::uniform) {
+    if constexpr (Heat && !Damping) {
+      if (f.extended()) return nullptr;
+      return f.precision == Precision::mixed
+                 ? find_in_table<Force, Heat, Damping, V, precision_fields(Precision::mixed, Capacity::uniform)>(f)
+                 : find_in_table<Force, Heat, Damping, V, precision_fields(Precision::fp64, Capacity::uniform)>(f);
+    }
+    return nullptr;
+  }
   if (f.precision == Precision::mixed) {
-    return f.extended() ? nullptr : find_in_table<Force, Heat, Damping, V, mixed_precision_fields()>(f);
+    return f.extended() ? nullptr : find_in_table<Force, Heat, Damping, V, precision_fields(Precision::mixed)>(f);
   }
   if (f.pairing == Pairing::mixed) return by_conduction<Force, Heat, Damping, V, Pairing::mixed>(f);
   return by_conduction<Force, Heat, Damping, V, Pairing::uniform>(f);

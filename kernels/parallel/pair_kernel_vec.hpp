@@ -72,6 +72,9 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   using Vec = simd::Vec<N>;
   using Mask = simd::Mask<N>;
   constexpr bool symmetric = F.heat && F.norm == HeatNorm::symmetric;
+  // One heat capacity C for all (features.hpp): the heat term's "temperatures"
+  // are the records' psi, and c.heat_factor comes with 1/C in it.
+  constexpr bool uniform_capacity = F.heat && F.capacity == Capacity::uniform;
 
   const std::size_t n = s.size();
   s.pair_records.resize(4 * n);
@@ -109,7 +112,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
       const std::size_t end = std::min(n, (b + 1) * rows_per_block);
       for (std::size_t i = b * rows_per_block; i < end; ++i) {
         const Vec xi = rec[4 * i], yi = rec[4 * i + 1], zi = rec[4 * i + 2], psi_i = rec[4 * i + 3];
-        const Vec theta_i = F.heat ? theta[i] : 0.0;
+        const Vec theta_i = uniform_capacity ? psi_i : Vec(F.heat ? theta[i] : 0.0);
         const Vec vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
         const Vec n_i = symmetric ? n_nb[i] : 0.0;
         Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
@@ -133,7 +136,11 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
             h.dz -= Lz * simd::round_nearest(h.dz * iLz);
           }
           h.r2 = h.dx * h.dx + h.dy * h.dy + h.dz * h.dz;
-          if constexpr (F.heat) h.theta_j = simd::gather<N>(theta, j);
+          if constexpr (uniform_capacity) {
+            h.theta_j = h.psi_j;
+          } else if constexpr (F.heat) {
+            h.theta_j = simd::gather<N>(theta, j);
+          }
           if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
           if constexpr (F.force && F.damping) {
             h.dv_dot_d = (simd::gather<N>(vx, j) - vxi) * h.dx + (simd::gather<N>(vy, j) - vyi) * h.dy +
