@@ -12,7 +12,8 @@
 //   fx, fy, fz     force kernels (overwritten, never accumulated across calls)
 //   psi            integrator heat update (forward Euler, eq. 6.6)
 //   heat_rate      heat kernels: d psi / dt of eq. 6.6-6.7 (overwritten)
-//   theta          integrator, just before a heat kernel: psi / (sigma m) (eq. 6.5)
+//   theta          update_temperatures, just before a heat kernel: psi / (sigma m) (eq. 6.5);
+//                  not read by the hand-vectorised kernels where every particle has the same sigma m
 //   n_neighbours   kernels: n_i = |N_i| (eq. 6.7)
 //   pair_records   the parallel kernel, at its start: x, y, z, psi of particle i at [4i, 4i + 4),
 //                  so that it loads a block of neighbours' data as one record each (kernels/parallel/pair_kernel_vec.hpp);

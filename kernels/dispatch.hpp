@@ -51,8 +51,8 @@ class ParallelPairKernel {
 };
 
 // theta_i = psi_i / (sigma_i m_i), eq. 6.5, into the theta column (parallel).
-// Returns the heat capacity sigma m when every particle has the same one
-// (bitwise), nullopt when they differ or the store is empty.
+// Returns the heat capacity sigma m when every particle's is exactly equal to
+// the first's, nullopt when one differs (or is NaN) or the store is empty.
 std::optional<double> update_temperatures(const PairModel& model, ParticleStore& store);
 
 }  // namespace molten

@@ -22,8 +22,8 @@ enum class Conduction { uniform, per_particle, tensor };
 enum class Precision { fp64, mixed };
 // The heat capacity sigma_i m_i of eq. 6.5: per particle, or one C shared by
 // every particle. Then theta_j - theta_i = (psi_j - psi_i) / C: the heat sum
-// runs on the psi the force's records already bring, 1/C is folded into the
-// row's factor, and no theta is gathered. ParallelPairKernel picks it from the
+// runs on the psi the records already bring, the caller folds 1/C into
+// heat_factor, and no theta is gathered. ParallelPairKernel picks it from the
 // store at every call (update_temperatures), whatever the caller asked;
 // compiled for the plain physics without damping (canonical()).
 enum class Capacity { per_particle, uniform };

@@ -59,7 +59,7 @@ struct ConstantsIn {
   R inv_n_minus_m = R(0.5);   // 1 / (n - m)
   R mn_over_n_minus_m = 4;    // m n / (n - m)
   R geometric_factor = 4;     // 4 (seed, symmetric) or 2d (dimension): the factor where k is per pair
-  R heat_factor = 4;          // k times the geometric factor (Conduction::uniform)
+  R heat_factor = 4;          // k times the geometric factor (Conduction::uniform); over C for Capacity::uniform
   R pair_damping = 0;         // gamma of the bond dashpot
   ConductivityTensor tensor;  // K of Conduction::tensor (double: only the double kernels use it)
 
@@ -291,7 +291,8 @@ inline R damping_over_r2(R r2, R dv_dot_d, const GeometryIn<R>& g, const Constan
 }
 
 // One neighbour's term of the heat sum, eq. 6.7 without its constant factors:
-// (theta_j - theta_i) / r^2. The caller scales the sum by heat_factor / n_i
+// (theta_j - theta_i) / r^2 (psi in place of theta with one capacity C for
+// all, Capacity::uniform). The caller scales the sum by heat_factor / n_i
 // (seed, dimension) or each term by 2 / (n_i + n_j) (symmetric). The difference
 // is always taken in double: in float it would cancel where theta is large and
 // the gradient small.

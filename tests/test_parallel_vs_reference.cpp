@@ -13,6 +13,7 @@
 
 #include "core/simulation.hpp"
 #include "kernels/dispatch.hpp"
+#include "kernels/parallel/kernel_table.hpp"
 #include "kernels/reference/pair_kernel.hpp"
 #include "systems.hpp"
 #include "tolerance.hpp"
@@ -177,9 +178,37 @@ TEST(ParallelVsReference, PerParticleMasses) {
   for (const Variant& v : variants()) compare_one_evaluation(s, v);
 }
 
+TEST(ParallelVsReference, OneCapacityOtherThanOne) {
+  // The kernels that take psi get heat_factor / C from the dispatcher; with
+  // C = 1, as in the tests above, a missing or doubled 1/C would not show.
+  System s = testing::fcc_system(9, true, 1.5, 0.08);
+  for (double& m : s.store.mass) m = 1.5;
+  for (const Variant& v : variants()) compare_one_evaluation(s, v);
+}
+
+TEST(ParallelVsReference, EveryFeatureSetOfOneCapacityHasAKernel) {
+  // The dispatcher calls the Capacity::uniform kernel of every canonical
+  // feature set that keeps the field, in double and in mixed precision.
+  int kept = 0;
+  for (std::uint32_t i = 0; i < kFeatureCombinations; ++i) {
+    for (Precision p : {Precision::fp64, Precision::mixed}) {
+      KernelFeatures f = features_from_index(i);
+      f.precision = p;
+      f.capacity = Capacity::uniform;
+      if (!instantiable(f)) continue;
+      ++kept;
+      EXPECT_NE(parallel::find_kernel(f), nullptr) << "index " << i;
+      KernelFeatures gathered = f;
+      gathered.capacity = Capacity::per_particle;
+      EXPECT_NE(parallel::find_kernel(f), parallel::find_kernel(gathered)) << "index " << i;
+    }
+  }
+  EXPECT_GT(kept, 50);
+}
+
 TEST(ParallelVsReference, OneParticleOfAnotherMass) {
   // Its neighbours' heat rates hold its theta = psi / (sigma 1.5): a kernel
-  // that took the others' capacity for it would be off by a third of its term.
+  // that took the others' capacity for it would be off by half its theta.
   System s = testing::fcc_system(9, true, 1.5, 0.08);
   s.store.mass[s.store.size() / 2] = 1.5;
   for (const Variant& v : variants()) compare_one_evaluation(s, v);

@@ -126,18 +126,24 @@ TEST(MixedPrecision, OneEvaluationAgreesWithTheReferenceForEveryCoveredVariant) 
   }
 }
 
-TEST(MixedPrecision, PerParticleMassesAgreeWithTheReference) {
+TEST(MixedPrecision, MassesOtherThanOneAgreeWithTheReference) {
   // Different heat capacities run the mixed kernels that gather theta
   // (features.hpp, Capacity); the test above runs those that take psi.
-  testing::System hot = testing::fcc_system(9, true, 1.5, 0.08);
-  for (std::size_t i = 0; i < hot.store.size(); ++i) hot.store.mass[i] = 1.0 + 0.25 * static_cast<double>(i % 4);
-  for (const auto& [name, model] : covered_variants()) {
-    if (model.material.validity != Validity::error) continue;
-    SCOPED_TRACE(name);
-    const Errors mixed = evaluation_errors(hot, model, Precision::mixed);
-    EXPECT_TRUE(mixed.within_tolerance()) << "force " << mixed.force << ", heat " << mixed.heat;
-    EXPECT_GT(mixed.largest_heat, 0.01);
-    EXPECT_GT(mixed.heat, 1e-12) << "float rounding is visible in the heat rates";
+  // One capacity of 1.5 runs the kernels that take psi with heat_factor / C.
+  for (const bool unequal : {true, false}) {
+    testing::System hot = testing::fcc_system(9, true, 1.5, 0.08);
+    for (std::size_t i = 0; i < hot.store.size(); ++i) {
+      hot.store.mass[i] = unequal ? 1.0 + 0.25 * static_cast<double>(i % 4) : 1.5;
+    }
+    for (const auto& [name, model] : covered_variants()) {
+      if (model.material.validity != Validity::error) continue;
+      SCOPED_TRACE(name);
+      SCOPED_TRACE(unequal ? "unequal masses" : "every mass 1.5");
+      const Errors mixed = evaluation_errors(hot, model, Precision::mixed);
+      EXPECT_TRUE(mixed.within_tolerance()) << "force " << mixed.force << ", heat " << mixed.heat;
+      EXPECT_GT(mixed.largest_heat, 0.01);
+      EXPECT_GT(mixed.heat, 1e-12) << "float rounding is visible in the heat rates";
+    }
   }
 }
 

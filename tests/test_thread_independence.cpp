@@ -27,9 +27,14 @@ struct Outcome {
 };
 
 // A hot periodic FCC block of 4 cells^3 particles, `steps` steps.
-Outcome run_with_threads(int threads, const PairModel& model, int cells, int steps) {
+// `unequal_masses`: the kernels that gather theta (features.hpp, Capacity)
+// instead of those that take psi.
+Outcome run_with_threads(int threads, const PairModel& model, int cells, int steps, bool unequal_masses) {
   omp_set_num_threads(threads);
-  const testing::System s = testing::fcc_system(cells, true, 1.5, 0.05, 21, 0.3);
+  testing::System s = testing::fcc_system(cells, true, 1.5, 0.05, 21, 0.3);
+  if (unequal_masses) {
+    for (std::size_t i = 0; i < s.store.size(); ++i) s.store.mass[i] = 1.0 + 0.25 * static_cast<double>(i % 4);
+  }
   IntegratorSettings integrator;
   integrator.dt = 0.005;
   integrator.heat_substeps = 2;
@@ -40,11 +45,12 @@ Outcome run_with_threads(int threads, const PairModel& model, int cells, int ste
   return out;
 }
 
-void expect_thread_count_independent(const PairModel& model, int cells = 8, int steps = 60) {
-  const Outcome one = run_with_threads(1, model, cells, steps);
+void expect_thread_count_independent(const PairModel& model, int cells = 8, int steps = 60,
+                                     bool unequal_masses = false) {
+  const Outcome one = run_with_threads(1, model, cells, steps, unequal_masses);
   for (int threads : {2, 3, 4}) {
     SCOPED_TRACE(threads);
-    const Outcome other = run_with_threads(threads, model, cells, steps);
+    const Outcome other = run_with_threads(threads, model, cells, steps, unequal_masses);
     EXPECT_TRUE(std::memcmp(one.store.id.data(), other.store.id.data(), one.store.size() * sizeof(ParticleId)) == 0);
     EXPECT_TRUE(same_bits(one.store.x, other.store.x));
     EXPECT_TRUE(same_bits(one.store.y, other.store.y));
@@ -60,6 +66,8 @@ void expect_thread_count_independent(const PairModel& model, int cells = 8, int 
 }
 
 TEST(ThreadIndependence, SeedScalingBitwise) { expect_thread_count_independent(PairModel{}); }
+
+TEST(ThreadIndependence, UnequalMassesBitwise) { expect_thread_count_independent(PairModel{}, 8, 60, true); }
 
 TEST(ThreadIndependence, SymmetricScalingBitwise) {
   PairModel model;

@@ -36,6 +36,7 @@ namespace molten::parallel {
 // Reads x, y, z, psi (if thermoelastic, mixed or a uniform capacity), theta
 // (if heat, unless the capacity is uniform: features.hpp), v (if
 // damping), material (if mixed, indexing `mixing`) and conductivity (if per-particle k).
+// With F.capacity uniform, c.heat_factor must hold 1/C (ParallelPairKernel passes it so).
 template <KernelFeatures F>
 KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixing, const Box& box,
                          const NeighbourList& list, ParticleStore& s);

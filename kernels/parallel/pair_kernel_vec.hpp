@@ -136,11 +136,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
             h.dz -= Lz * simd::round_nearest(h.dz * iLz);
           }
           h.r2 = h.dx * h.dx + h.dy * h.dy + h.dz * h.dz;
-          if constexpr (uniform_capacity) {
-            h.theta_j = h.psi_j;
-          } else if constexpr (F.heat) {
-            h.theta_j = simd::gather<N>(theta, j);
-          }
+          if constexpr (F.heat && !uniform_capacity) h.theta_j = simd::gather<N>(theta, j);
           if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
           if constexpr (F.force && F.damping) {
             h.dv_dot_d = (simd::gather<N>(vx, j) - vxi) * h.dx + (simd::gather<N>(vy, j) - vyi) * h.dy +
@@ -167,7 +163,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
             if constexpr (F.energy) energy_i = simd::select(inside, energy_i + 0.5 * t.energy, energy_i);
           }
           if constexpr (F.heat) {
-            Vec g_ij = pair::heat_term(theta_i, h.theta_j, r2);
+            Vec g_ij = pair::heat_term(theta_i, uniform_capacity ? h.psi_j : h.theta_j, r2);
             if constexpr (symmetric) g_ij *= pair::symmetric_scale(n_i, h.n_j);
             heat = simd::select(inside, heat + g_ij, heat);
           }
@@ -201,7 +197,9 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
           }
           if constexpr (F.heat) {
             // The difference in double, as pair::heat_term takes it.
-            const VecF g_ij = simd::narrow(ha.theta_j - theta_i, hb.theta_j - theta_i) / r2;
+            const Vec& theta_a = uniform_capacity ? ha.psi_j : ha.theta_j;
+            const Vec& theta_b = uniform_capacity ? hb.psi_j : hb.theta_j;
+            const VecF g_ij = simd::narrow(theta_a - theta_i, theta_b - theta_i) / r2;
             Vec ga, gb;
             simd::widen(g_ij, ga, gb);
             if constexpr (symmetric) ga *= pair::symmetric_scale(n_i, ha.n_j), gb *= pair::symmetric_scale(n_i, hb.n_j);
