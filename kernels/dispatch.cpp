@@ -43,7 +43,8 @@ KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& 
   // The capacity is the store's to say (update_temperatures), not the caller's.
   features.capacity = Capacity::per_particle;
   features = canonical(features);
-  if (parallel::find_kernel(features) == nullptr) {
+  const parallel::KernelFn gathering = parallel::find_kernel(features);
+  if (gathering == nullptr) {
     throw std::logic_error(features.force || features.heat
                                ? "dispatch: no kernel is compiled for this feature set (the extended physics needs "
                                  "the cubic weight and the seed or dimension heat scaling)"
@@ -53,14 +54,12 @@ KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& 
   if (features.heat && features.conduction == Conduction::per_particle && !store.has_conductivity()) {
     throw std::logic_error("dispatch: per-particle conduction needs the store's conductivity column");
   }
-  if (!features.heat) return parallel::find_kernel(features)(constants_, mixing_, box, list, store);
+  if (!features.heat) return gathering(constants_, mixing_, box, list, store);
   const std::optional<double> capacity = update_temperatures(model_, store);
   if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
   KernelFeatures uniform = features;
   uniform.capacity = Capacity::uniform;
-  if (!capacity || canonical(uniform) != uniform) {
-    return parallel::find_kernel(features)(constants_, mixing_, box, list, store);
-  }
+  if (!capacity || canonical(uniform) != uniform) return gathering(constants_, mixing_, box, list, store);
   pair::Constants c = constants_;
   c.heat_factor /= *capacity;
   return parallel::find_kernel(uniform)(c, mixing_, box, list, store);

@@ -156,17 +156,23 @@ TEST(ParallelVsReference, PastTheValidityLimit) {
   }
 }
 
-TEST(ParallelVsReference, PerParticleSpecificHeat) {
+// A 6-cell periodic block whose store has a specific-heat column, sigma_i = sigma_of(i).
+System with_specific_heat(const std::function<double(std::size_t)>& sigma_of) {
   System s = testing::fcc_system(6, true, 1.5, 0.08);
   ParticleStore store(OptionalColumns{true, false});
   store.resize(s.store.size());
   for (std::size_t i = 0; i < store.size(); ++i) {
     store.x[i] = s.store.x[i], store.y[i] = s.store.y[i], store.z[i] = s.store.z[i];
     store.psi[i] = s.store.psi[i];
-    store.specific_heat[i] = 0.5 + static_cast<double>(i % 5);
+    store.specific_heat[i] = sigma_of(i);
   }
   s.store = store;
-  compare_one_evaluation(s, variants()[0]);
+  return s;
+}
+
+TEST(ParallelVsReference, PerParticleSpecificHeat) {
+  compare_one_evaluation(with_specific_heat([](std::size_t i) { return 0.5 + static_cast<double>(i % 5); }),
+                         variants()[0]);
 }
 
 // Every particle's heat capacity sigma_i m_i the same runs the kernels that
@@ -216,16 +222,7 @@ TEST(ParallelVsReference, OneParticleOfAnotherMass) {
 
 TEST(ParallelVsReference, OneSpecificHeatInTheColumn) {
   // A column whose values are all the same is one capacity.
-  System s = testing::fcc_system(6, true, 1.5, 0.08);
-  ParticleStore store(OptionalColumns{true, false});
-  store.resize(s.store.size());
-  for (std::size_t i = 0; i < store.size(); ++i) {
-    store.x[i] = s.store.x[i], store.y[i] = s.store.y[i], store.z[i] = s.store.z[i];
-    store.psi[i] = s.store.psi[i];
-    store.specific_heat[i] = 0.5;
-  }
-  s.store = store;
-  compare_one_evaluation(s, variants()[0]);
+  compare_one_evaluation(with_specific_heat([](std::size_t) { return 0.5; }), variants()[0]);
 }
 
 // Positions (minimum image), velocities and psi of two runs, matched by id.
