@@ -534,10 +534,14 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
   for (std::size_t b = 0; b < blocks; ++b) block_base[b + 1] += block_base[b];
   const std::size_t total = block_base[blocks];
 
-  // Exact storage, reused while it fits with at most 1/16 more unused, so
-  // that a list that shrank gives its memory back. A list that outgrew its
-  // storage gets 1/32 headroom, so that a slowly growing list reallocates
-  // rarely.
+  // Storage reused while it fits with at most 1/16 more unused, so that a
+  // list that shrank gives its memory back. A list that outgrew its storage
+  // gets 1/32 headroom, so that a slowly growing list reallocates rarely, and
+  // a first build 1/64: a settling block's first rebuild lists a few more
+  // pairs (0.02 % on the standard workload), and reallocating for them wrote
+  // the whole list to fresh pages, which at 8,000,000 particles made that
+  // rebuild take twice as long (docs/performance.md). A list that shrank is
+  // stored exactly.
   const std::size_t capacity = indices_.capacity(), entries = total + kRowOverread;
   // Only thread 0 writes into the old storage, from block 0 on, until its rows
   // outgrow it: some block's rows are there exactly when block 0's are.
@@ -551,7 +555,7 @@ void NeighbourList::build_lists(const double* x, const double* y, const double* 
     } else {
       decltype(indices_)().swap(indices_);
     }
-    indices_.reserve(entries + (capacity != 0 && entries > capacity ? total / 32 : 0));
+    indices_.reserve(entries + (capacity == 0 ? total / 64 : entries > capacity ? total / 32 : 0));
     advise_huge_pages(indices_.data(), indices_.capacity() * sizeof(std::uint32_t));
   }
   // No zero-fill (UninitialisedAllocator): the loop below writes [0, total)

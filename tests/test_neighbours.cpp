@@ -254,6 +254,42 @@ TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
   }
 }
 
+TEST(NeighbourList, AFirstBuildLeavesRoomForTheFirstRebuildToGrowALittle) {
+  // A first build reserves 1/64 more index storage than it fills, so that a
+  // rebuild listing a few more pairs (a settling block's first) keeps the
+  // storage, and thread 0's rows are written in place, where a reallocation
+  // wrote the whole list to fresh pages. A larger growth reallocates.
+  const System s = testing::random_cloud(3000, 14.0);
+  ParticleStore store = s.store;
+  NeighbourList list(std::sqrt(3.0), {0.2, 0});
+  list.build(store, s.box);
+  const std::size_t first_bytes = list.bytes(), first_entries = list.pair_entries();
+  const std::uint32_t* const storage = list.row(0);
+  auto contract = [&](double scale) {
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
+      store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
+      store.z[i] = 7.0 + scale * (s.store.z[i] - 7.0);
+    }
+    list.build(store, s.box);
+    NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
+    fresh.build(store, s.box);
+    ASSERT_EQ(list.pair_entries(), fresh.pair_entries());
+    for (std::size_t i = 0; i < store.size(); ++i) {
+      ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
+          << "scale " << scale << ", row " << i;
+    }
+  };
+  contract(0.998);
+  ASSERT_GT(list.pair_entries(), first_entries);
+  ASSERT_LT(list.pair_entries(), first_entries + first_entries / 64) << "the case must grow by less than 1/64";
+  EXPECT_EQ(list.bytes(), first_bytes) << "a growth by less than 1/64 keeps the first build's storage";
+  EXPECT_EQ(list.row(0), storage) << "thread 0's rows written in place";
+  contract(0.95);
+  ASSERT_GT(list.pair_entries(), first_entries + first_entries / 64);
+  EXPECT_GT(list.bytes(), first_bytes) << "a growth by more than 1/64 reallocates";
+}
+
 TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
   // Thread 0 writes its rows into the storage of the previous build. Rebuilds
   // that grow the list past that storage (the cloud contracts), reuse it (the
