@@ -233,6 +233,15 @@ TEST(NeighbourList, ListsAreBitwiseIndependentOfTheThreadCount) {
   }
 }
 
+// The positions of `from`, a random_cloud of side 14, scaled by `scale` about its centre, into `to`.
+void scale_cloud(const ParticleStore& from, double scale, ParticleStore& to) {
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    to.x[i] = 7.0 + scale * (from.x[i] - 7.0);
+    to.y[i] = 7.0 + scale * (from.y[i] - 7.0);
+    to.z[i] = 7.0 + scale * (from.z[i] - 7.0);
+  }
+}
+
 TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
   // Grows by a third (the cloud contracts), then shrinks back: after either
   // rebuild the list holds at most 1/16 more index storage than a fresh one.
@@ -241,11 +250,7 @@ TEST(NeighbourList, RebuildKeepsMemoryWithinAFewPercentOfAFreshList) {
   list.build(s.store, s.box);
   const ParticleStore sparse = s.store;
   for (const double scale : {0.9, 1.0}) {
-    for (std::size_t i = 0; i < s.store.size(); ++i) {
-      s.store.x[i] = 7.0 + scale * (sparse.x[i] - 7.0);
-      s.store.y[i] = 7.0 + scale * (sparse.y[i] - 7.0);
-      s.store.z[i] = 7.0 + scale * (sparse.z[i] - 7.0);
-    }
+    scale_cloud(sparse, scale, s.store);
     list.build(s.store, s.box);
     NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
     fresh.build(s.store, s.box);
@@ -266,11 +271,7 @@ TEST(NeighbourList, AFirstBuildLeavesRoomForTheFirstRebuildToGrowALittle) {
   const std::size_t first_bytes = list.bytes(), first_entries = list.pair_entries();
   const std::uint32_t* const storage = list.row(0);
   auto contract = [&](double scale) {
-    for (std::size_t i = 0; i < store.size(); ++i) {
-      store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
-      store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
-      store.z[i] = 7.0 + scale * (s.store.z[i] - 7.0);
-    }
+    scale_cloud(s.store, scale, store);
     list.build(store, s.box);
     NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
     fresh.build(store, s.box);
@@ -322,11 +323,7 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
       for (const auto [scale, storage] : {Step{c.contracted, Storage::grows}, Step{c.contracted, Storage::kept},
                                           Step{1.0, Storage::falls}, Step{1.0, Storage::kept},
                                           Step{1.01, Storage::kept}}) {
-        for (std::size_t i = 0; i < store.size(); ++i) {
-          store.x[i] = 7.0 + scale * (s.store.x[i] - 7.0);
-          store.y[i] = 7.0 + scale * (s.store.y[i] - 7.0);
-          store.z[i] = 7.0 + scale * (s.store.z[i] - 7.0);
-        }
+        scale_cloud(s.store, scale, store);
         list.build(store, s.box);
         NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
         fresh.build(store, s.box);
