@@ -208,6 +208,21 @@ TEST(NeighbourList, ReorderingFollowsCellsAndKeepsIds) {
   expect_matches_brute_force(s.store, s.box, std::sqrt(3.0), 0.2);
 }
 
+// Whether two lists hold the same rows, entry for entry; the first row that
+// differs, when not.
+::testing::AssertionResult same_rows(const NeighbourList& a, const NeighbourList& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << a.size() << " rows against " << b.size();
+  if (a.pair_entries() != b.pair_entries()) {
+    return ::testing::AssertionFailure() << a.pair_entries() << " entries against " << b.pair_entries();
+  }
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (!std::equal(a.row(i), a.row(i) + a.count(i), b.row(i), b.row(i) + b.count(i))) {
+      return ::testing::AssertionFailure() << "row " << i << " differs";
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
 TEST(NeighbourList, ListsAreBitwiseIndependentOfTheThreadCount) {
   // Clustered and periodic, so blocks of the build differ in cost and threads
   // take them in a different order on every run.
@@ -222,15 +237,7 @@ TEST(NeighbourList, ListsAreBitwiseIndependentOfTheThreadCount) {
     lists.back().build(store, s.box);
   }
   omp_set_num_threads(saved);
-  const NeighbourList& one = lists.front();
-  for (const NeighbourList& other : lists) {
-    ASSERT_EQ(other.size(), one.size());
-    ASSERT_EQ(other.pair_entries(), one.pair_entries());
-    for (std::size_t i = 0; i < one.size(); ++i) {
-      ASSERT_TRUE(std::equal(one.row(i), one.row(i) + one.count(i), other.row(i), other.row(i) + other.count(i)))
-          << "row " << i;
-    }
-  }
+  for (std::size_t t = 1; t < lists.size(); ++t) EXPECT_TRUE(same_rows(lists[t], lists.front())) << t + 1 << " threads";
 }
 
 // The positions of `from`, a random_cloud of side 14, scaled by `scale` about its centre, into `to`.
@@ -275,11 +282,7 @@ TEST(NeighbourList, AFirstBuildLeavesRoomForTheFirstRebuildToGrowALittle) {
     list.build(store, s.box);
     NeighbourList fresh(std::sqrt(3.0), {0.2, 0});
     fresh.build(store, s.box);
-    ASSERT_EQ(list.pair_entries(), fresh.pair_entries());
-    for (std::size_t i = 0; i < store.size(); ++i) {
-      ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
-          << "scale " << scale << ", row " << i;
-    }
+    ASSERT_TRUE(same_rows(list, fresh)) << "scale " << scale;
   };
   contract(0.998);
   ASSERT_GT(list.pair_entries(), first_entries);
@@ -329,10 +332,8 @@ TEST(NeighbourList, RebuildsInTheLastListsStorageMatchAFreshList) {
         fresh.build(store, s.box);
         const std::string where = std::to_string(c.particles) + " particles, " + std::to_string(threads) +
                                   " threads, scale " + std::to_string(scale);
-        ASSERT_EQ(list.pair_entries(), fresh.pair_entries()) << where;
+        ASSERT_TRUE(same_rows(list, fresh)) << where;
         for (std::size_t i = 0; i < store.size(); ++i) {
-          ASSERT_TRUE(std::equal(list.row(i), list.row(i) + list.count(i), fresh.row(i), fresh.row(i) + fresh.count(i)))
-              << where << ", row " << i;
           // The hand-vectorised kernel reads whole blocks past a row's end:
           // there the entries must be particles, and zeros past the last row.
           for (std::size_t k = 0; k < NeighbourList::kRowOverread; ++k) {
