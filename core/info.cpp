@@ -16,7 +16,7 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
   Simulation sim = scene::build_simulation(scene);
   const std::size_t n = sim.store().size();
   const StabilityEstimate est = sim.stability();
-  const KernelFeatures f = sim.features();
+  const KernelFeatures f = sim.parallel_kernel();
   const double per_particle =
       static_cast<double>(sim.store().bytes() + sim.neighbours().bytes()) / static_cast<double>(std::max<std::size_t>(n, 1));
 
@@ -47,6 +47,13 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
              f.exponents == Exponents::m2n4 ? "m=2,n=4 fast path" : "general",
              f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off",
              f.precision == Precision::mixed ? "mixed (float pairs, double sums)" : "double");
+  if (f.heat) {
+    fmt::print(out, "capacity     {}\n",
+               f.capacity == Capacity::uniform ? "one sigma m for every particle: the heat sum runs on psi, no theta "
+                                                 "gathered"
+                                               : "theta gathered per pair (the capacities differ, or damping or the "
+                                                 "extended physics is on)");
+  }
   fmt::print(out, "heat scaling {}; validity policy {}\n", to_string(scene.model.heat_scaling),
              to_string(f.validity));
   fmt::print(out, "objects      {}; region sources {}; dissipation {}\n", scene.environment.objects.size(),

@@ -134,6 +134,10 @@ class Simulation {
   [[nodiscard]] const Environment& environment() const { return environment_; }
   [[nodiscard]] const HeatLedger& ledger() const { return ledger_; }
   [[nodiscard]] KernelFeatures features() const { return features_; }
+  // The kernel the parallel path runs at this state, its capacity as the
+  // store says (ParallelPairKernel::choose; fills theta, as every heat
+  // evaluation does).
+  [[nodiscard]] KernelFeatures parallel_kernel() { return kernel_.choose(features_, store_).features; }
   [[nodiscard]] Path path() const { return path_; }
   [[nodiscard]] long step_count() const { return step_; }
   [[nodiscard]] double time() const { return time_; }

@@ -38,13 +38,23 @@ ParallelPairKernel::ParallelPairKernel(const PairModel& model)
   model_.validate();
 }
 
-KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
-                                            ParticleStore& store) const {
+ParallelPairKernel::Choice ParallelPairKernel::choose(KernelFeatures features, ParticleStore& store) const {
   // The capacity is the store's to say (update_temperatures), not the caller's.
   features.capacity = Capacity::per_particle;
   features = canonical(features);
-  const parallel::KernelFn gathering = parallel::find_kernel(features);
-  if (gathering == nullptr) {
+  if (!features.heat) return {features, std::nullopt};
+  const std::optional<double> capacity = update_temperatures(model_, store);
+  KernelFeatures uniform = features;
+  uniform.capacity = Capacity::uniform;
+  if (!capacity || canonical(uniform) != uniform) return {features, std::nullopt};
+  return {uniform, capacity};
+}
+
+KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
+                                            ParticleStore& store) const {
+  features.capacity = Capacity::per_particle;
+  features = canonical(features);
+  if (parallel::find_kernel(features) == nullptr) {
     throw std::logic_error(features.force || features.heat
                                ? "dispatch: no kernel is compiled for this feature set (the extended physics needs "
                                  "the cubic weight and the seed or dimension heat scaling)"
@@ -54,15 +64,11 @@ KernelResult ParallelPairKernel::operator()(KernelFeatures features, const Box& 
   if (features.heat && features.conduction == Conduction::per_particle && !store.has_conductivity()) {
     throw std::logic_error("dispatch: per-particle conduction needs the store's conductivity column");
   }
-  if (!features.heat) return gathering(constants_, mixing_, box, list, store);
-  const std::optional<double> capacity = update_temperatures(model_, store);
-  if (features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
-  KernelFeatures uniform = features;
-  uniform.capacity = Capacity::uniform;
-  if (!capacity || canonical(uniform) != uniform) return gathering(constants_, mixing_, box, list, store);
+  const Choice choice = choose(features, store);
+  if (features.heat && features.norm == HeatNorm::symmetric) parallel::count_neighbours(constants_, box, list, store);
   pair::Constants c = constants_;
-  c.heat_factor /= *capacity;
-  return parallel::find_kernel(uniform)(c, mixing_, box, list, store);
+  if (choice.capacity) c.heat_factor /= *choice.capacity;  // the uniform kernel's heat sum runs on psi
+  return parallel::find_kernel(choice.features)(c, mixing_, box, list, store);
 }
 
 std::optional<double> update_temperatures(const PairModel& model, ParticleStore& store) {

@@ -40,6 +40,15 @@ class ParallelPairKernel {
   KernelResult operator()(KernelFeatures features, const Box& box, const NeighbourList& list,
                           ParticleStore& store) const;
 
+  // The kernel operator() picks for `features` at this state: the canonical
+  // set with the capacity the temperatures pass finds (which fills theta, as
+  // every heat evaluation does), and that capacity where it is one.
+  struct Choice {
+    KernelFeatures features;
+    std::optional<double> capacity;  // set where features.capacity is Capacity::uniform
+  };
+  Choice choose(KernelFeatures features, ParticleStore& store) const;
+
   [[nodiscard]] const PairModel& model() const { return model_; }
   [[nodiscard]] const pair::Constants& constants() const { return constants_; }
   [[nodiscard]] const pair::MixingTable& mixing() const { return mixing_; }

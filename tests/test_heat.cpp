@@ -194,6 +194,40 @@ TEST(Heat, TheTemperaturesPassFindsOneCapacityOnlyWhereEveryParticleHasIt) {
   EXPECT_EQ(update_temperatures(model, empty), std::nullopt);
 }
 
+TEST(Heat, TheKernelRunsOnPsiOnlyWhereOneCapacityAndItsFeaturesAllowIt) {
+  // ParallelPairKernel::choose, which operator() runs and `molten info`
+  // reports: the Capacity::uniform kernel, with C = sigma m, for one capacity
+  // without damping; the gathering kernel otherwise; no capacity without heat.
+  const testing::System s = testing::fcc_system(5, true, 1.0);
+  PairModel model;
+  model.material.specific_heat = 3.0;
+  ParticleStore store = s.store;
+  for (double& m : store.mass) m = 1.5;
+  const KernelFeatures heat = select_features(model, {true, true, false}, false);
+  const ParallelPairKernel::Choice one = ParallelPairKernel(model).choose(heat, store);
+  EXPECT_EQ(one.features.capacity, Capacity::uniform);
+  EXPECT_EQ(one.capacity, 4.5);
+
+  ParticleStore heavier = store;
+  heavier.mass[7] = 2.0;
+  const ParallelPairKernel::Choice differ = ParallelPairKernel(model).choose(heat, heavier);
+  EXPECT_EQ(differ.features.capacity, Capacity::per_particle);
+  EXPECT_EQ(differ.capacity, std::nullopt);
+  EXPECT_EQ(heavier.theta[7], heavier.psi[7] / 6.0) << "the choice fills theta, as every heat evaluation does";
+
+  PairModel damped = model;
+  damped.pair_damping = 0.5;
+  const ParallelPairKernel::Choice with_damping =
+      ParallelPairKernel(damped).choose(select_features(damped, {true, true, false}, false), store);
+  EXPECT_EQ(with_damping.features.capacity, Capacity::per_particle);
+  EXPECT_TRUE(with_damping.features.damping);
+
+  const ParallelPairKernel::Choice no_heat =
+      ParallelPairKernel(model).choose(select_features(model, {true, false, false}, false), store);
+  EXPECT_FALSE(no_heat.features.heat);
+  EXPECT_EQ(no_heat.capacity, std::nullopt);
+}
+
 TEST(Heat, RunWithoutHeatHasNoHeatKernel) {
   const testing::System s = testing::fcc_system(5, true, 1.0);
   IntegratorSettings integrator;
