@@ -44,6 +44,15 @@ KernelResult pair_kernel(const pair::Constants& c, const pair::MixingTable& mixi
 // n_i = |N_i| for every particle: the pass the symmetric heat norm needs first.
 void count_neighbours(const pair::Constants& c, const Box& box, const NeighbourList& list, ParticleStore& s);
 
+// From this many particles on (the records alone 32 MiB, beyond the last-level
+// cache) the hand-vectorised rows prefetch the records of the row
+// kPrefetchAhead rows on. At 2M and 8M the kernel on two threads ran 1.04
+// and 1.05 times faster; at 32k and 256k, where the records stay in cache,
+// prefetches (one every four entries) made it 1.5-2 % slower
+// (docs/performance.md, "Prefetching the records").
+inline constexpr std::size_t kPrefetchFrom = std::size_t{1} << 20;
+inline constexpr std::size_t kPrefetchAhead = 4;
+
 // Rows per block, the unit the kernels' threads take (OwnedBlocks) and of
 // their energy sum: a function of n alone, so that the summation tree does not
 // depend on the thread count. 256 rows, or fewer where n holds fewer than 16

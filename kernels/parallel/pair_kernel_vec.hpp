@@ -101,6 +101,7 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   const std::size_t rows_per_block = energy_block(n);
   const std::size_t blocks = (n + rows_per_block - 1) / rows_per_block;
   std::vector<double> block_energy(F.energy ? blocks : 0, 0.0);
+  const bool prefetch = n >= kPrefetchFrom;  // once per call, not per row (pair_kernel.hpp)
 
   // Each thread runs its own rows first (OwnedBlocks, core/block_claims.hpp).
   OwnedBlocks claims(n, rows_per_block, omp_get_max_threads());
@@ -235,6 +236,15 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
 
         const std::uint32_t* row = list.row(i);
         const std::uint32_t count = list.count(i);
+        // The records of row i + kPrefetchAhead, one per block of eight entries
+        // (mostly one cell's, contiguous): at these sizes a cell's records come
+        // from memory at their first touch, and the hardware prefetcher leaves
+        // part of that wait exposed.
+        if (prefetch && i + kPrefetchAhead < n) {
+          const std::uint32_t* ahead = list.row(i + kPrefetchAhead);
+          const std::uint32_t c_ahead = list.count(i + kPrefetchAhead);
+          for (std::uint32_t k = 0; k < c_ahead; k += 8) __builtin_prefetch(rec + 4 * std::size_t{ahead[k]});
+        }
         auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
           std::uint32_t k = 0;
           if (count >= M) {
