@@ -52,9 +52,15 @@ std::vector<Variant> variants() {
   return v;
 }
 
+// Where the reference's pairs come from: its brute-force search, or the list
+// the parallel kernel runs on (for sizes the O(N^2) search is too slow for;
+// the list is checked against the search in test_neighbours.cpp).
+enum class ReferencePairs { brute_force, the_list };
+
 // `move` runs on both stores after the list build, as the drift does between builds.
 void compare_one_evaluation(const System& system, const Variant& variant,
-                            const std::function<void(ParticleStore&)>& move = {}) {
+                            const std::function<void(ParticleStore&)>& move = {},
+                            ReferencePairs pairs = ReferencePairs::brute_force) {
   SCOPED_TRACE(variant.name);
   ParticleStore par = system.store, ref = system.store;
   NeighbourList list(variant.model.cutoff(), {0.2, 0});
@@ -66,7 +72,13 @@ void compare_one_evaluation(const System& system, const Variant& variant,
   }
   const ParallelPairKernel kernel(variant.model);
   const KernelResult rp = kernel(select_features(variant.model, {true, true, true}, false), system.box, list, par);
-  const KernelResult rr = reference::pair_kernel(variant.model, system.box, ref);
+  reference::NeighbourSets sets;
+  if (pairs == ReferencePairs::the_list) {
+    sets.resize(list.size());
+    for (std::size_t i = 0; i < list.size(); ++i) sets[i].assign(list.row(i), list.row(i) + list.count(i));
+  }
+  const KernelResult rr = pairs == ReferencePairs::the_list ? reference::pair_kernel(variant.model, system.box, ref, sets)
+                                                            : reference::pair_kernel(variant.model, system.box, ref);
 
   // The list build wrapped positions into the box; match particles by id.
   ASSERT_EQ(par.size(), ref.size());
@@ -95,35 +107,9 @@ TEST(ParallelVsReference, BlockLargeEnoughForTheRecordsPrefetch) {
   // From parallel::kPrefetchFrom particles on, the hand-vectorised rows
   // prefetch the records of a row kPrefetchAhead rows on, reading that row's
   // indices: 64^3 cells of 4 are 2^20 particles, the first size that does.
-  // The reference runs on the list's own pairs (a brute-force search of 2^20
-  // is too slow for the suite; the list is checked against it above).
   const System s = testing::fcc_system(64, true, 1.5, 0.08);
   ASSERT_GE(s.store.size(), parallel::kPrefetchFrom);
-  const PairModel model;
-  ParticleStore par = s.store;
-  NeighbourList list(model.cutoff(), {0.2, 0});
-  list.build(par, s.box);
-  ParticleStore ref = par;
-  reference::NeighbourSets sets(par.size());
-  for (std::size_t i = 0; i < par.size(); ++i) sets[i].assign(list.row(i), list.row(i) + list.count(i));
-  const ParallelPairKernel kernel(model);
-  kernel(select_features(model, {true, true, false}, false), s.box, list, par);
-  reference::pair_kernel(model, s.box, ref, sets);
-  // The tolerance of compare_one_evaluation, 1e-12 of max(|reference|, 1), as
-  // a count of the entries beyond it: one line for 2^20 particles.
-  const auto beyond = [](double got, double want) { return std::abs(got - want) > 1e-12 * std::max(std::abs(want), 1.0); };
-  std::size_t differ = 0;
-  double largest_force = 0.0, largest_heat = 0.0;
-  for (std::size_t i = 0; i < par.size(); ++i) {
-    for (int a = 0; a < 3; ++a) differ += beyond(par.force(i)[a], ref.force(i)[a]);
-    differ += beyond(par.heat_rate[i], ref.heat_rate[i]);
-    EXPECT_EQ(par.n_neighbours[i], ref.n_neighbours[i]);
-    largest_force = std::max(largest_force, ref.force(i).norm());
-    largest_heat = std::max(largest_heat, std::abs(ref.heat_rate[i]));
-  }
-  EXPECT_EQ(differ, 0u) << "forces and heat rates beyond 1e-12";
-  EXPECT_GT(largest_force, 0.1);
-  EXPECT_GT(largest_heat, 0.01);
+  compare_one_evaluation(s, variants()[0], {}, ReferencePairs::the_list);
 }
 
 TEST(ParallelVsReference, ParticlesAcrossTheFacesBetweenBuilds) {
