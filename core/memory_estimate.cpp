@@ -21,7 +21,7 @@ namespace {
 // neighbour_list.hpp and cell_grid.hpp.
 constexpr double kStoreColumns = 14 * sizeof(double) + sizeof(std::int32_t) + sizeof(ParticleId);
 // ParticleStore::pair_records, which only the hand-vectorised kernel (the
-// parallel path in double precision) fills.
+// parallel path, in either precision) fills: twice as many with pair damping.
 constexpr double kPairRecords = 4 * sizeof(double);
 constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 3 * sizeof(double)         // position at the last build
@@ -126,9 +126,9 @@ MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
   const double bonds = ((1.0 - sheets) * 12.0 + sheets * 6.0) / 2.0;
 
   // Scenes never ask for the optional per-particle sigma and k columns.
+  const bool parallel = scene.path == Path::parallel;
   const double store =
-      kStoreColumns +
-      (scene.path == Path::parallel && scene.integrator.precision == Precision::fp64 ? kPairRecords : 0.0);
+      kStoreColumns + (parallel ? (scene.model.pair_damping > 0.0 ? 2.0 : 1.0) * kPairRecords : 0.0);
   const double list =
       kListFixed + kBuildScratch + list_peak(e.threads) * sizeof(std::uint32_t) * e.neighbours_per_particle;
   const double analysis = kBondGrowth * kBond * bonds + sizeof(double);

@@ -17,6 +17,7 @@
 //   n_neighbours   kernels: n_i = |N_i| (eq. 6.7)
 //   pair_records   the parallel kernel, at its start: x, y, z, psi of particle i at [4i, 4i + 4),
 //                  so that it loads a block of neighbours' data as one record each (kernels/parallel/pair_kernel_vec.hpp);
+//                  the damped kernels also vx, vy, vz, theta at [4N + 4i, 4N + 4i + 4);
 //                  not resized or permuted with the other columns
 //   mass, material, id, specific_heat, conductivity: set up by the scene; only permute() moves them.
 
@@ -91,7 +92,7 @@ class ParticleStore {
   AlignedBuffer<ParticleId> id;
   AlignedBuffer<double> specific_heat;  // empty unless optional_columns().specific_heat
   AlignedBuffer<double> conductivity;   // empty unless optional_columns().conductivity
-  AlignedBuffer<double> pair_records;   // 4 per particle, scratch of the parallel kernel
+  AlignedBuffer<double> pair_records;   // 4 per particle (8 with pair damping), scratch of the parallel kernel
 
  private:
   template <class Self, class F>

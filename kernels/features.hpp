@@ -87,9 +87,8 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
   if (f.heat && f.force) f.thermoelastic = true;
   if (!f.thermoelastic) f.validity = Validity::error;
   if (f.energy) f.precision = Precision::fp64;
-  // The damped rows gather three velocities per pair as well, so theta's
-  // gather is a smaller share of them: they keep one kernel, which halves
-  // what the uniform capacity adds to the build.
+  // The damped rows read theta with the velocities, from their second record
+  // (pair_kernel_vec.hpp), so a uniform capacity would spare them nothing.
   if (!f.heat || f.extended() || f.damping) f.capacity = Capacity::per_particle;
   return f;
 }

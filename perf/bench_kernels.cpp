@@ -1,6 +1,8 @@
 // The pair kernels on the standard workload's Verlet list:
 //   kernel_parallel/force_heat  molten::ParallelPairKernel, force + heat, energy off (the step's kernel)
 //   kernel_parallel/force       the same with heat off: the cost of heat is the difference
+//   kernel_parallel/force_heat_damped  the step's kernel with pair damping 0.1 (beam_melt's): the
+//                               rows that read the neighbours' velocities and theta as a second record
 //   kernel_parallel/force_heat_mixed  the step's kernel in mixed precision (float pair
 //                               arithmetic, double sums); max_rel_*_diff against the double kernel
 //   kernel_reference/force_heat reference::pair_kernel on the same listed pairs (NeighbourSets
@@ -13,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "kernels/dispatch.hpp"
@@ -43,26 +46,34 @@ void pair_counters(benchmark::State& state, const Workload& w, double useful) {
   state.counters["rows_wrapping"] = static_cast<double>(wrapping) / n;  // rows that take the minimum image
 }
 
-void kernel_parallel(benchmark::State& state, int cells, int threads, bool heat, Precision precision) {
+void kernel_parallel(benchmark::State& state, int cells, int threads, bool heat, Precision precision,
+                     double damping) {
   const ScopedThreads guard(threads);
   Workload& w = standard_workload(cells);
-  const ParallelPairKernel kernel(w.model);
-  const KernelFeatures features = select_features(w.model, {true, heat, false, precision}, false);
+  PairModel model = w.model;
+  model.pair_damping = damping;
+  const ParallelPairKernel kernel(model);
+  const KernelFeatures features = select_features(model, {true, heat, false, precision}, false);
+  // The damped rows take twice the pair records: on a copy, so that the cached
+  // store, which the list benchmarks copy, keeps the standard workload's bytes.
+  std::optional<ParticleStore> copy;
+  if (damping > 0.0) copy = w.store;
+  ParticleStore& store = copy ? *copy : w.store;
   for (auto _ : state) {
-    const KernelResult r = kernel(features, w.box, w.list, w.store);
+    const KernelResult r = kernel(features, w.box, w.list, store);
     benchmark::DoNotOptimize(r);
     benchmark::ClobberMemory();
   }
-  pair_counters(state, w, sum_n_neighbours(w.store));
+  pair_counters(state, w, sum_n_neighbours(store));
   if (precision == Precision::mixed) {
-    const ParticleStore mixed = w.store;
-    kernel(select_features(w.model, {true, heat, false}, false), w.box, w.list, w.store);
+    const ParticleStore mixed = store;
+    kernel(select_features(model, {true, heat, false}, false), w.box, w.list, store);
     double df = 0.0, fmax = 0.0, dh = 0.0, hmax = 0.0;
     for (std::size_t i = 0; i < w.size(); ++i) {
-      df = std::max(df, (mixed.force(i) - w.store.force(i)).cwiseAbs().maxCoeff());
-      fmax = std::max(fmax, w.store.force(i).cwiseAbs().maxCoeff());
-      dh = std::max(dh, std::abs(mixed.heat_rate[i] - w.store.heat_rate[i]));
-      hmax = std::max(hmax, std::abs(w.store.heat_rate[i]));
+      df = std::max(df, (mixed.force(i) - store.force(i)).cwiseAbs().maxCoeff());
+      fmax = std::max(fmax, store.force(i).cwiseAbs().maxCoeff());
+      dh = std::max(dh, std::abs(mixed.heat_rate[i] - store.heat_rate[i]));
+      hmax = std::max(hmax, std::abs(store.heat_rate[i]));
     }
     state.counters["max_rel_force_diff"] = fmax > 0.0 ? df / fmax : df;
     state.counters["max_rel_heat_diff"] = hmax > 0.0 ? dh / hmax : dh;
@@ -121,13 +132,17 @@ void register_kernel_benchmarks(const Options& options) {
         if (!heat && threads != options.max_threads) continue;
         const std::string name = std::string(heat ? "kernel_parallel/force_heat/" : "kernel_parallel/force/") +
                                  size_tag(cells) + "/" + thread_tag(threads);
-        configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat, Precision::fp64),
+        configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat, Precision::fp64, 0.0),
                   options, 0.5);
       }
     }
+    const std::string damped = "kernel_parallel/force_heat_damped/" + size_tag(cells) + "/" + thread_tag(options.max_threads);
+    configure(benchmark::RegisterBenchmark(damped.c_str(), kernel_parallel, cells, options.max_threads, true,
+                                           Precision::fp64, 0.1),
+              options, 0.5);
     for (const int threads : options.threads) {
       const std::string name = "kernel_parallel/force_heat_mixed/" + size_tag(cells) + "/" + thread_tag(threads);
-      configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, true, Precision::mixed),
+      configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, true, Precision::mixed, 0.0),
                 options, 0.5);
     }
     // Serial, one allocation per particle: the 2M call takes seconds, still affordable.

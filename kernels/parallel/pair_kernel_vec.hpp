@@ -43,22 +43,35 @@ inline constexpr int kVecLanes = 8;
 inline constexpr int kVecLanes = 4;
 #endif
 
-// Writes x, y, z and psi of particle i to rec[4i, 4i + 4). Called by every
+// Writes x, y, z and psi of particle i to rec[4i, 4i + 4) and, for the damped
+// rows, vx, vy, vz and theta to rec[4n + 4i, 4n + 4i + 4). Called by every
 // thread of the kernel's team: each packs its schedule(static) share, the
 // rows OwnedBlocks gives it first, and the barrier at the loop's end lets the
 // rows read any record. Inside the kernel's region rather than a region of
 // its own: one fork and join fewer per evaluation. Out of line: inlined into
 // the region, it changed GCC 12's code for the rows, and the force + heat
-// rows ran 1 % slower (docs/performance.md, "Fewer regions and passes in the step").
-__attribute__((noinline)) inline void pack_pair_records(const ParticleStore& s, double* rec) {
+// rows ran 1 % slower (docs/performance.md, "Fewer regions and passes in the
+// step"). The damped records come after the others, in the same buffer, so
+// that the call is the same for every kernel: a third argument changed the
+// register allocation of the undamped rows.
+template <bool Damping>
+__attribute__((noinline)) void pack_pair_records(const ParticleStore& s, double* rec) {
   const std::size_t n = s.size();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *psi = s.psi.data();
+  const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data(), *theta = s.theta.data();
+  double* damping_rec = rec + 4 * n;
 #pragma omp for simd schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rec[4 * i] = x[i];
     rec[4 * i + 1] = y[i];
     rec[4 * i + 2] = z[i];
     rec[4 * i + 3] = psi[i];
+    if constexpr (Damping) {
+      damping_rec[4 * i] = vx[i];
+      damping_rec[4 * i + 1] = vy[i];
+      damping_rec[4 * i + 2] = vz[i];
+      damping_rec[4 * i + 3] = theta[i];
+    }
   }
 }
 
@@ -75,10 +88,16 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   // One heat capacity C for all (features.hpp): the heat term's "temperatures"
   // are the records' psi, and c.heat_factor comes with 1/C in it.
   constexpr bool uniform_capacity = F.heat && F.capacity == Capacity::uniform;
+  // The damped rows read each neighbour's velocity and theta as a second
+  // record (pack_pair_records), where they gathered four columns
+  // (docs/performance.md, "The damped rows' second record").
+  constexpr bool damped = F.force && F.damping;
+  static_assert(!(damped && uniform_capacity), "the damped rows take theta from their records (canonical())");
 
   const std::size_t n = s.size();
-  s.pair_records.resize(4 * n);
+  s.pair_records.resize((damped ? 8 : 4) * n);
   const double* rec = s.pair_records.data();
+  const double* damping_rec = rec + 4 * n;
   const double* theta = s.theta.data();
   const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
   double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data();
@@ -107,14 +126,14 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   OwnedBlocks claims(n, rows_per_block, omp_get_max_threads());
 #pragma omp parallel
   {
-    pack_pair_records(s, s.pair_records.data());
+    pack_pair_records<damped>(s, s.pair_records.data());
     for (std::size_t b; (b = claims.take(omp_get_thread_num())) < blocks;) {
       double energy_b = 0.0;
       const std::size_t end = std::min(n, (b + 1) * rows_per_block);
       for (std::size_t i = b * rows_per_block; i < end; ++i) {
         const Vec xi = rec[4 * i], yi = rec[4 * i + 1], zi = rec[4 * i + 2], psi_i = rec[4 * i + 3];
         const Vec theta_i = uniform_capacity ? psi_i : Vec(F.heat ? theta[i] : 0.0);
-        const Vec vxi = F.damping ? vx[i] : 0.0, vyi = F.damping ? vy[i] : 0.0, vzi = F.damping ? vz[i] : 0.0;
+        const Vec vxi = damped ? vx[i] : 0.0, vyi = damped ? vy[i] : 0.0, vzi = damped ? vz[i] : 0.0;
         const Vec n_i = symmetric ? n_nb[i] : 0.0;
         Vec fxi = zero, fyi = zero, fzi = zero, heat = zero, members = zero, energy_i = zero;
 
@@ -137,12 +156,14 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
             h.dz -= Lz * simd::round_nearest(h.dz * iLz);
           }
           h.r2 = h.dx * h.dx + h.dy * h.dy + h.dz * h.dz;
-          if constexpr (F.heat && !uniform_capacity) h.theta_j = simd::gather<N>(theta, j);
-          if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
-          if constexpr (F.force && F.damping) {
-            h.dv_dot_d = (simd::gather<N>(vx, j) - vxi) * h.dx + (simd::gather<N>(vy, j) - vyi) * h.dy +
-                         (simd::gather<N>(vz, j) - vzi) * h.dz;
+          if constexpr (damped) {
+            Vec vxj, vyj, vzj;
+            simd::load_transposed(damping_rec, j, vxj, vyj, vzj, h.theta_j);
+            h.dv_dot_d = (vxj - vxi) * h.dx + (vyj - vyi) * h.dy + (vzj - vzi) * h.dz;
+          } else if constexpr (F.heat && !uniform_capacity) {
+            h.theta_j = simd::gather<N>(theta, j);
           }
+          if constexpr (symmetric) h.n_j = simd::gather<N>(n_nb, j);
           return h;
         };
         // Lanes outside `live` add nothing.
