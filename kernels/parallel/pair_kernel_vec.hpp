@@ -264,7 +264,10 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
         if (prefetch && i + kPrefetchAhead < n) {
           const std::uint32_t* ahead = list.row(i + kPrefetchAhead);
           const std::uint32_t c_ahead = list.count(i + kPrefetchAhead);
-          for (std::uint32_t k = 0; k < c_ahead; k += 8) __builtin_prefetch(rec + 4 * std::size_t{ahead[k]});
+          for (std::uint32_t k = 0; k < c_ahead; k += 8) {
+            __builtin_prefetch(rec + 4 * std::size_t{ahead[k]});
+            if constexpr (damped) __builtin_prefetch(damping_rec + 4 * std::size_t{ahead[k]});
+          }
         }
         auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
           std::uint32_t k = 0;
