@@ -48,11 +48,13 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
              f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off",
              f.precision == Precision::mixed ? "mixed (float pairs, double sums)" : "double");
   if (f.heat) {
-    fmt::print(out, "capacity     {}\n",
-               f.capacity == Capacity::uniform ? "one sigma m for every particle: the heat sum runs on psi, no theta "
-                                                 "gathered"
-                                               : "theta gathered per pair (the capacities differ, or damping or the "
-                                                 "extended physics is on)");
+    // The damped plain kernels read theta with the velocities (pair_kernel_vec.hpp).
+    const char* capacity =
+        f.capacity == Capacity::uniform ? "one sigma m for every particle: the heat sum runs on psi, no theta gathered"
+        : f.damping && !f.extended()
+            ? "theta read per pair with the velocities, from the damped rows' second records"
+            : "theta gathered per pair (the capacities differ, or the extended physics is on)";
+    fmt::print(out, "capacity     {}\n", capacity);
   }
   fmt::print(out, "heat scaling {}; validity policy {}\n", to_string(scene.model.heat_scaling),
              to_string(f.validity));

@@ -29,7 +29,7 @@ expect 0 "info on a ready scene" "$molten" info "$scenes/heat_bar.toml"
 check "info names the particle count" grep -q "particles    1440" "$work/out"
 check "info names the heat kernel's shared capacity" grep -q "^capacity     one sigma m for every particle" "$work/out"
 expect 0 "info on a damped scene" "$molten" info "$scenes/sheet_iron.toml"
-check "info names the damped kernel's gathered theta" grep -q "^capacity     theta gathered per pair" "$work/out"
+check "info names the damped kernel's theta records" grep -q "^capacity     theta read per pair with the velocities" "$work/out"
 expect 0 "validate a ready scene" "$molten" validate "$scenes/sheet_iron.toml" --steps 3
 expect 0 "run a ready scene" "$molten" run "$scenes/heat_bar.toml" --steps 40 --out "$work/run" --frames-every 20 \
   --checkpoint-every 20 --quiet
