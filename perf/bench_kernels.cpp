@@ -132,18 +132,21 @@ void register_kernel_benchmarks(const Options& options) {
         if (!heat && threads != options.max_threads) continue;
         const std::string name = std::string(heat ? "kernel_parallel/force_heat/" : "kernel_parallel/force/") +
                                  size_tag(cells) + "/" + thread_tag(threads);
-        configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat, Precision::fp64, 0.0),
-                  options, 0.5);
+        configure(
+            benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, heat, Precision::fp64, 0.0),
+            options, 0.5);
       }
     }
-    const std::string damped = "kernel_parallel/force_heat_damped/" + size_tag(cells) + "/" + thread_tag(options.max_threads);
+    const std::string damped =
+        "kernel_parallel/force_heat_damped/" + size_tag(cells) + "/" + thread_tag(options.max_threads);
     configure(benchmark::RegisterBenchmark(damped.c_str(), kernel_parallel, cells, options.max_threads, true,
                                            Precision::fp64, 0.1),
               options, 0.5);
     for (const int threads : options.threads) {
       const std::string name = "kernel_parallel/force_heat_mixed/" + size_tag(cells) + "/" + thread_tag(threads);
-      configure(benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, true, Precision::mixed, 0.0),
-                options, 0.5);
+      configure(
+          benchmark::RegisterBenchmark(name.c_str(), kernel_parallel, cells, threads, true, Precision::mixed, 0.0),
+          options, 0.5);
     }
     // Serial, one allocation per particle: the 2M call takes seconds, still affordable.
     const std::string name = "kernel_reference/force_heat/" + size_tag(cells) + "/serial";

@@ -95,7 +95,10 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   static_assert(!(damped && uniform_capacity), "the damped rows take theta from their records (canonical())");
 
   const std::size_t n = s.size();
-  s.pair_records.resize((damped ? 8 : 4) * n);
+  // Grown, never shrunk here: a damped scene's heat substeps run undamped
+  // kernels, and shrinking would clear the second records (AlignedBuffer) each time.
+  const std::size_t records = (damped ? 8 : 4) * n;
+  if (s.pair_records.size() < records) s.pair_records.resize(records);
   const double* rec = s.pair_records.data();
   const double* damping_rec = rec + 4 * n;
   const double* theta = s.theta.data();
