@@ -48,10 +48,9 @@ void print_scene_info(const scene::Scene& input, std::FILE* out) {
              f.norm == HeatNorm::symmetric ? "symmetric" : "1/n_i", f.damping ? "on" : "off",
              f.precision == Precision::mixed ? "mixed (float pairs, double sums)" : "double");
   if (f.heat) {
-    // The damped plain kernels read theta with the velocities (pair_kernel_vec.hpp).
     const char* capacity =
         f.capacity == Capacity::uniform ? "one sigma m for every particle: the heat sum runs on psi, no theta gathered"
-        : f.damping && !f.extended()
+        : reads_second_records(f)
             ? "theta read per pair with the velocities, from the damped rows' second records"
             : "theta gathered per pair (the capacities differ, or the extended physics is on)";
     fmt::print(out, "capacity     {}\n", capacity);

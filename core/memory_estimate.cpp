@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "cell_grid.hpp"
+#include "particle_store.hpp"
 #include "scene/scene_builder.hpp"
 
 namespace molten {
@@ -20,9 +21,6 @@ namespace {
 // Per-particle bytes of each structure, from the types in particle_store.hpp,
 // neighbour_list.hpp and cell_grid.hpp.
 constexpr double kStoreColumns = 14 * sizeof(double) + sizeof(std::int32_t) + sizeof(ParticleId);
-// ParticleStore::pair_records, which only the hand-vectorised kernel (the
-// parallel path, in either precision) fills: twice as many with pair damping.
-constexpr double kPairRecords = 4 * sizeof(double);
 constexpr double kListFixed = sizeof(std::size_t)          // CSR offset
                               + 3 * sizeof(double)         // position at the last build
                               + sizeof(std::uint8_t)       // whether the row may need an image
@@ -127,8 +125,11 @@ MemoryEstimate estimate_memory(const scene::Scene& scene, int threads) {
 
   // Scenes never ask for the optional per-particle sigma and k columns.
   const bool parallel = scene.path == Path::parallel;
-  const double store =
-      kStoreColumns + (parallel ? (scene.model.pair_damping > 0.0 ? 2.0 : 1.0) * kPairRecords : 0.0);
+  // ParticleStore::pair_records, which only the hand-vectorised kernel (the
+  // parallel path, in either precision) fills, two records a particle with pair damping.
+  const double records =
+      parallel ? static_cast<double>(pair_record_doubles(1, scene.model.pair_damping > 0.0) * sizeof(double)) : 0.0;
+  const double store = kStoreColumns + records;
   const double list =
       kListFixed + kBuildScratch + list_peak(e.threads) * sizeof(std::uint32_t) * e.neighbours_per_particle;
   const double analysis = kBondGrowth * kBond * bonds + sizeof(double);

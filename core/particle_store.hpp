@@ -15,9 +15,9 @@
 //   theta          update_temperatures, just before a heat kernel: psi / (sigma m) (eq. 6.5);
 //                  not read by the hand-vectorised kernels where every particle has the same sigma m
 //   n_neighbours   kernels: n_i = |N_i| (eq. 6.7)
-//   pair_records   the parallel kernel, at its start: x, y, z, psi of particle i at [4i, 4i + 4),
-//                  so that it loads a block of neighbours' data as one record each (kernels/parallel/pair_kernel_vec.hpp);
-//                  the damped kernels also vx, vy, vz, theta at [4N + 4i, 4N + 4i + 4);
+//   pair_records   the parallel kernel, at its start: x, y, z, psi of each particle as one record, so
+//                  that it loads a block of neighbours' data one record each (kernels/parallel/pair_kernel_vec.hpp);
+//                  the damped kernels also vx, vy, vz, theta as a second record (pair_record_doubles());
 //                  not resized or permuted with the other columns
 //   mass, material, id, specific_heat, conductivity: set up by the scene; only permute() moves them.
 
@@ -39,6 +39,16 @@ struct OptionalColumns {
   bool specific_heat = false;  // per-particle sigma_i (else the material's)
   bool conductivity = false;   // per-particle k_i (else the material's)
 };
+
+// The layout of ParticleStore::pair_records, for the kernel that packs and
+// reads them and for the memory estimate: a record of kPairRecordWidth doubles
+// per particle, x, y, z, psi at [4i, 4i + 4); with pair damping a second
+// record, vx, vy, vz, theta, at [4n + 4i, 4n + 4i + 4), after all the first.
+inline constexpr std::size_t kPairRecordWidth = 4;
+constexpr std::size_t pair_record_doubles(std::size_t n, bool damped) {
+  return (damped ? 2 : 1) * kPairRecordWidth * n;
+}
+constexpr std::size_t second_pair_records_at(std::size_t n) { return kPairRecordWidth * n; }
 
 struct ParticleInit {
   Vec3 position = Vec3::Zero();
@@ -92,7 +102,7 @@ class ParticleStore {
   AlignedBuffer<ParticleId> id;
   AlignedBuffer<double> specific_heat;  // empty unless optional_columns().specific_heat
   AlignedBuffer<double> conductivity;   // empty unless optional_columns().conductivity
-  AlignedBuffer<double> pair_records;   // 4 per particle (8 with pair damping), scratch of the parallel kernel
+  AlignedBuffer<double> pair_records;   // pair_record_doubles(size(), damped), scratch of the parallel kernel
 
  private:
   template <class Self, class F>

@@ -93,6 +93,15 @@ constexpr KernelFeatures canonical(KernelFeatures f) {
   return f;
 }
 
+// The feature sets the hand-vectorised parallel kernel serves
+// (kernels/parallel/pair_kernel_vec.hpp): one material (no per-pair table),
+// one scalar k, the full heat sum, in double or in mixed precision. The
+// extended physics runs the omp simd loop.
+constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended(); }
+// Whether its rows read each neighbour's velocity and theta from the second
+// pair records (ParticleStore::pair_records) as well as the first.
+constexpr bool reads_second_records(KernelFeatures f) { return f.force && f.damping && hand_vectorised(f); }
+
 constexpr bool instantiable(KernelFeatures f) {
   if (!(f.force || f.heat) || canonical(f) != f) return false;
   if (f.precision == Precision::mixed) return !f.extended();

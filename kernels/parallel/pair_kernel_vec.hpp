@@ -3,7 +3,7 @@
 // hand: kVecLanes pairs per simd::Vec block (in mixed precision, two blocks
 // whose pair arithmetic runs as 2 kVecLanes floats). Included only by
 // pair_kernel_impl.hpp, whose pair_kernel<F> calls it for those feature sets
-// (hand_vectorised()); the extended physics keeps the omp simd loop there.
+// (hand_vectorised(), features.hpp); the extended physics keeps the omp simd loop there.
 //
 // Why: in the omp simd loop GCC 12 gathers x, y, z, psi and theta by scalar
 // loads and inserts, about half of that loop's time (docs/performance.md).
@@ -28,10 +28,6 @@
 
 namespace molten::parallel {
 
-// The feature sets pair_kernel_vec serves: one material (no per-pair table),
-// one scalar k, the full heat sum, in double or in mixed precision.
-constexpr bool hand_vectorised(KernelFeatures f) { return !f.extended(); }
-
 // Pairs per block: eight doubles, one 512-bit register, where the build has
 // AVX-512 (the benchmark machine's divider and square root take a 512-bit
 // vector in the time of a 256-bit one, docs/performance.md); four, one 256-bit
@@ -43,8 +39,9 @@ inline constexpr int kVecLanes = 8;
 inline constexpr int kVecLanes = 4;
 #endif
 
-// Writes x, y, z and psi of particle i to rec[4i, 4i + 4) and, for the damped
-// rows, vx, vy, vz and theta to rec[4n + 4i, 4n + 4i + 4). Called by every
+// Writes x, y, z and psi of particle i to its record and, for the damped
+// rows, vx, vy, vz and theta to its second record (pair_record_doubles()
+// in particle_store.hpp has the layout). Called by every
 // thread of the kernel's team: each packs its schedule(static) share, the
 // rows OwnedBlocks gives it first, and the barrier at the loop's end lets the
 // rows read any record. Inside the kernel's region rather than a region of
@@ -54,12 +51,14 @@ inline constexpr int kVecLanes = 4;
 // step"). The damped records come after the others, in the same buffer, so
 // that the call is the same for every kernel: a third argument changed the
 // register allocation of the undamped rows.
+static_assert(kPairRecordWidth == 4, "simd::load_transposed reads records of four doubles");
+
 template <bool Damping>
 __attribute__((noinline)) void pack_pair_records(const ParticleStore& s, double* rec) {
   const std::size_t n = s.size();
   const double *x = s.x.data(), *y = s.y.data(), *z = s.z.data(), *psi = s.psi.data();
   const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data(), *theta = s.theta.data();
-  double* damping_rec = rec + 4 * n;
+  double* damping_rec = rec + second_pair_records_at(n);
 #pragma omp for simd schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     rec[4 * i] = x[i];
@@ -91,16 +90,16 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
   // The damped rows read each neighbour's velocity and theta as a second
   // record (pack_pair_records), where they gathered four columns
   // (docs/performance.md, "The damped rows' second record").
-  constexpr bool damped = F.force && F.damping;
+  constexpr bool damped = reads_second_records(F);
   static_assert(!(damped && uniform_capacity), "the damped rows take theta from their records (canonical())");
 
   const std::size_t n = s.size();
   // Grown, never shrunk here: a damped scene's heat substeps run undamped
   // kernels, and shrinking would clear the second records (AlignedBuffer) each time.
-  const std::size_t records = (damped ? 8 : 4) * n;
+  const std::size_t records = pair_record_doubles(n, damped);
   if (s.pair_records.size() < records) s.pair_records.resize(records);
   const double* rec = s.pair_records.data();
-  const double* damping_rec = rec + 4 * n;
+  const double* damping_rec = rec + second_pair_records_at(n);
   const double* theta = s.theta.data();
   const double *vx = s.vx.data(), *vy = s.vy.data(), *vz = s.vz.data();
   double *fx = s.fx.data(), *fy = s.fy.data(), *fz = s.fz.data();
@@ -268,8 +267,8 @@ KernelResult pair_kernel_vec(const pair::Constants& c, const Box& box, const Nei
           const std::uint32_t* ahead = list.row(i + kPrefetchAhead);
           const std::uint32_t c_ahead = list.count(i + kPrefetchAhead);
           for (std::uint32_t k = 0; k < c_ahead; k += 8) {
-            __builtin_prefetch(rec + 4 * std::size_t{ahead[k]});
-            if constexpr (damped) __builtin_prefetch(damping_rec + 4 * std::size_t{ahead[k]});
+            __builtin_prefetch(rec + kPairRecordWidth * ahead[k]);
+            if constexpr (damped) __builtin_prefetch(damping_rec + kPairRecordWidth * ahead[k]);
           }
         }
         auto blocks_of_row = [&](auto wrap) __attribute__((always_inline)) {
