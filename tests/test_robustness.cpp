@@ -82,6 +82,24 @@ TEST(MemoryEstimate, CountsPairRecordsOnTheParallelPathOnly) {
   EXPECT_EQ(p.store - r.store, 32u * p.particles);
 }
 
+TEST(MemoryEstimate, CountsTheStoreAsTheKernelFillsIt) {
+  // An 8 x 8 x 8 block (2,048 particles, whole cache lines) after one step on
+  // the parallel path: the store the estimate counts is the store the kernel
+  // left, its records one a particle, two with pair damping
+  // (pair_record_doubles()).
+  for (const bool damped : {false, true}) {
+    const std::string text =
+        std::string(damped ? "[forces]\npair_damping = 0.1\n" : "") + "[[body]]\ncells = [8, 8, 8]\n";
+    const scene::Scene s = scene::read_scene_text(text, "block");
+    Simulation sim = scene::build_simulation(s);
+    sim.step();
+    const std::size_t n = sim.store().size();
+    ASSERT_EQ(n, 2048u);
+    EXPECT_EQ(sim.store().pair_records.size(), pair_record_doubles(n, damped)) << "damped " << damped;
+    EXPECT_EQ(estimate_memory(s, 2).store, sim.store().bytes()) << "damped " << damped;
+  }
+}
+
 TEST(MemoryEstimate, GrowsWithTheCubeOfTheScale) {
   scene::Scene s = scene::read_scene_file((testing::scenes_dir() / "heat_bar.toml").string());
   const MemoryEstimate one = estimate_memory(s, 2);
