@@ -70,8 +70,9 @@ void NeighbourList::build(ParticleStore& store, const Box& box) {
     store.permute(grid_.cell_order());
   }
   build_lists(store.x.data(), store.y.data(), store.z.data(), n, store.id.data(), box);
-  // The positions at this build, copied on the team from 16,384 particles:
-  // three serial copies were a few per cent of a two-thread build at 256,000.
+  // The positions at this build, copied on the team from kStreamingParallelMin
+  // particles: three serial copies were a few per cent of a two-thread build at
+  // 256,000.
   x0_.resize(n);
   y0_.resize(n);
   z0_.resize(n);

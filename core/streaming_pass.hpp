@@ -7,10 +7,14 @@
 // carry a plain `if(streams_in_parallel(n))`).
 //
 // Why: an OpenMP region's fork and join cost more than such a pass over a
-// few thousand particles takes on one thread. On the 2-core benchmark VM a
-// pass like the drift over six columns took 4.4 us on one thread and 6.2 us
-// on two at 3,000 particles; the two broke even near 10,000, and two threads
-// took 0.59 times one at 30,000 (docs/performance.md). Below the threshold
+// few thousand particles takes on one thread. But a pass on one thread also
+// writes the other threads' rows, which the kernel then reads from another
+// core's cache, and it reads the forces the kernel's other threads wrote. By
+// the whole step on the 2-core benchmark VM, two threads with the passes on
+// the team were 5 % slower than with them on one thread at 1,372 particles
+// and 1.9 % at 2,048, 0.7 % faster at 2,916, 4 % at 4,000 and 10 % at
+// 10,976 (the pass alone broke even near 10,000; docs/performance.md,
+// "Streaming passes on the team from 2,500 particles"). Below the threshold
 // the pass runs on the calling thread with the same result: these passes are
 // elementwise, or reduce by max, min, or, or a sum that only detects a NaN.
 // The kernels and the list build keep their own schedules; the packing of
@@ -21,7 +25,7 @@
 
 namespace molten {
 
-inline constexpr std::size_t kStreamingParallelMin = 16384;
+inline constexpr std::size_t kStreamingParallelMin = 2500;
 
 inline bool streams_in_parallel(std::size_t n) { return n >= kStreamingParallelMin; }
 

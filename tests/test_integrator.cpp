@@ -65,7 +65,7 @@ TEST(Integrator, KickAndProbeIsTheKickAndSeesEveryCheckedColumn) {
   // change the store exactly as a kick without drift does and report a
   // non-finite value of any column, at indices spread over the store (the
   // first and last included), on the calling thread (6 cells: 864 particles)
-  // and on the OpenMP team (16 cells: 16,384, kStreamingParallelMin).
+  // and on the OpenMP team (16 cells: 16,384, above kStreamingParallelMin).
   BodyForces body;
   body.gravity = {0.0, 0.0, -0.5};
   body.drag = 0.1;

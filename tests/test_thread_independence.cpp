@@ -76,10 +76,12 @@ TEST(ThreadIndependence, SymmetricScalingBitwise) {
 }
 
 // The 2,048 particles above run the streaming passes on one thread
-// (core/streaming_pass.hpp); 16,384 run them on the team too.
+// (core/streaming_pass.hpp); 2,916 and 16,384 run them on the team too.
 TEST(ThreadIndependence, StreamingPassesInParallelBitwise) {
-  ASSERT_TRUE(streams_in_parallel(4 * 16 * 16 * 16));
   ASSERT_FALSE(streams_in_parallel(4 * 8 * 8 * 8));
+  ASSERT_TRUE(streams_in_parallel(4 * 9 * 9 * 9));
+  ASSERT_TRUE(streams_in_parallel(4 * 16 * 16 * 16));
+  expect_thread_count_independent(PairModel{}, 9, 12);
   expect_thread_count_independent(PairModel{}, 16, 12);
 }
 
