@@ -10,10 +10,11 @@
 // few thousand particles takes on one thread. But a pass on one thread also
 // writes the other threads' rows, which the kernel then reads from another
 // core's cache, and it reads the forces the kernel's other threads wrote. By
-// the whole step on the 2-core benchmark VM, two threads with the passes on
+// the whole step on a 2-core benchmark VM, two threads with the passes on
 // the team were 5 % slower than with them on one thread at 1,372 particles
 // and 1.9 % at 2,048, 0.7 % faster at 2,916, 4 % at 4,000 and 10 % at
-// 10,976 (the pass alone broke even near 10,000; docs/performance.md,
+// 10,976 (the pass alone broke even near 10,000). On a second VM they were
+// 0.9 % slower at 2,916 and 1.3 % faster at 4,000 (docs/performance.md,
 // "Streaming passes on the team from 2,500 particles"). Below the threshold
 // the pass runs on the calling thread with the same result: these passes are
 // elementwise, or reduce by max, min, or, or a sum that only detects a NaN.
